@@ -1,0 +1,134 @@
+"""The ``xr3`` command: trim the craft, run the studies, build the book.
+
+    xr3 trim [--speed-kts 20 --weight-lbf 6500 …] [--method root|thesis] [--json]
+    xr3 studies list
+    xr3 studies run [NAME …] [-p NAME VALUE …]
+    xr3 book
+    xr3 all                    every study with the thesis defaults, then the book
+
+Bad arguments give a one-line error and exit status 2; a failed computation exits 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from . import runner
+from .linear import linearize
+from .params import CraftParams, describe, field_names
+from .trim import TrimError, trim
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):                     # one line, no usage dump
+        raise SystemExit(_fail(f"{self.prog}: {message}", 2))
+
+
+def _fail(message: str, code: int) -> int:
+    print(f"error: {message}", file=sys.stderr)
+    return code
+
+
+def _number(text: str):
+    """A -p value as papermill would take it: int, float, or the text itself."""
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+def _trim(args) -> int:
+    values = {name: getattr(args, name) for name in field_names() if getattr(args, name) is not None}
+    p = CraftParams(**values)
+    op = trim(p, args.method)
+    lm = linearize(op)
+    ev = lm.eigenvalues()
+    out = dict(pbbar_lbf_ft2=op.pbbar_lbf_ft2, draft_in=op.draft_in, theta_deg=op.theta_deg, mb_slug=op.mb_slug,
+               residual_force_lbf=op.residual_force_lbf, residual_moment_ft_lbf=op.residual_moment_ft_lbf,
+               method=op.method, eigenvalues=[[float(l.real), float(l.imag)] for l in ev],
+               modes=[dict(name=m.name, omega_n_rad_s=float(m.omega_n_rad_s), zeta=float(m.zeta)) for m in lm.modes()])
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    print(f"XR-3 trim at {p.weight_lbf:g} lbf, {p.speed_kts:g} kts ({op.method})")
+    print(f"  P̄b   {op.pbbar_lbf_ft2:10.4f} lbf/ft²")
+    print(f"  draft {op.draft_in:10.4f} in")
+    print(f"  θ     {op.theta_deg:10.4f} deg")
+    print(f"  Mb    {op.mb_slug:10.5f} slug")
+    print(f"  residuals {op.residual_force_lbf:.2e} lbf, {op.residual_moment_ft_lbf:.2e} ft lbf")
+    print("  modes:")
+    for m in lm.modes():
+        print(f"    {m.name:15s} λ = {m.eigenvalue.real:9.4f} {m.eigenvalue.imag:+9.4f}j   "
+              f"ωn = {m.omega_n_rad_s:8.4f} rad/s   ζ = {m.zeta:+.4f}")
+    return 0
+
+
+def _studies_run(args) -> int:
+    names = args.names or runner.available()
+    params = {name: _number(value) for name, value in args.p}
+    for name in names:
+        out = runner.run(name, params)
+        print(f"{name}: {out}")
+    return 0
+
+
+def _studies_list(args) -> int:
+    for name in runner.available():
+        params = runner.parameters(name)
+        print(f"{name}: " + ", ".join(f"{k}={v['default']}" for k, v in params.items()))
+    return 0
+
+
+def _book(args) -> int:
+    runner.build_book()
+    print(f"book: {runner.BOOK / '_build' / 'html' / 'index.html'}")
+    return 0
+
+
+def _all(args) -> int:
+    for name in runner.available():
+        print(f"{name}: {runner.run(name)}")
+    return _book(args)
+
+
+def parser() -> argparse.ArgumentParser:
+    top = _Parser(prog="xr3", description="XR-3 heave-pitch model (McIntyre 1977)")
+    sub = top.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    t = sub.add_parser("trim", help="trim the craft and print its modes")
+    for name in field_names():
+        d = describe(name)
+        t.add_argument("--" + name.replace("_", "-"), dest=name, type=int if d["integer"] else float,
+                       metavar="X", help=f"{d['doc']} [{d['unit']}] (default {d['default']})")
+    t.add_argument("--method", choices=("root", "thesis"), default="root",
+                   help="root finder to 1e-6, or the thesis's own 250-iteration loop")
+    t.add_argument("--json", action="store_true", help="print one JSON object")
+    t.set_defaults(func=_trim)
+    s = sub.add_parser("studies", help="run the studies through papermill").add_subparsers(
+        dest="action", required=True, parser_class=_Parser)
+    r = s.add_parser("run", help="execute studies (all when none is named)")
+    r.add_argument("names", nargs="*", metavar="NAME")
+    r.add_argument("-p", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                   help="set a study parameter")
+    r.set_defaults(func=_studies_run)
+    s.add_parser("list", help="studies and their parameters").set_defaults(func=_studies_list)
+    sub.add_parser("book", help="build the book from the executed studies").set_defaults(func=_book)
+    sub.add_parser("all", help="every study with the thesis defaults, then the book").set_defaults(func=_all)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except ValueError as err:
+        return _fail(str(err), 2)
+    except (TrimError, runner.StudyError) as err:
+        return _fail(str(err), 1)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,144 @@
+"""Hull forces and moments on the XR-3 and the non-linear heave–pitch state derivative (ch. II).
+
+Axes as Fig 1: x forward, z down, pitch θ positive bow up; a force is positive down and a moment
+positive bow up, both about the C.G.  Drafts are measured down from the calm waterline.
+All functions take numpy arrays as well as scalars.
+
+The minimal state is ``x = (z, ż, θ, ω, M_b)``: C.G. height below the waterline reference (II-1),
+its rate, pitch, pitch rate and the plenum air mass.  P̄_b is an algebraic function of it (II-7, II-8).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from . import plenum
+from .params import CraftParams
+
+#: Names of the minimal state vector, in order.
+STATE = ("z", "zdot", "theta", "omega", "mb")
+
+
+def arms(p: CraftParams):
+    """Lengths of hull forward and aft of the C.G., L/2 − X_cg and L/2 + X_cg."""
+    return p.length_ft / 2 - p.xcg_ft, p.length_ft / 2 + p.xcg_ft
+
+
+def end_drafts(p: CraftParams, draft_ft, theta_rad):
+    """Draft at the bow and at the stern, L_d1 and L_d2 (II-6, II-20, II-22)."""
+    fwd, aft = arms(p)
+    t = np.tan(theta_rad)
+    return draft_ft - fwd * t, draft_ft + aft * t
+
+
+def mean_drafts(p: CraftParams, draft_ft, theta_rad):
+    """Average draft forward and aft of the C.G., L̄_d1 and L̄_d2 (II-15, II-17)."""
+    fwd, aft = arms(p)
+    t = np.tan(theta_rad)
+    return draft_ft - fwd * t / 2, draft_ft + aft * t / 2
+
+
+def sidewall_widths(p: CraftParams, draft_ft, theta_rad):
+    """Effective sidewall widths W_s1, W_s2 of the deadrise sections, held in [0, W_s] (II-2 … II-5).
+
+    The listings replace a width above W_s by W_s − W_s² tan δ / (2 L̄_d); that jumps at the cap, so
+    the text's clip to W_s is used.  Neither is reached near trim (W_s1 = W_s needs L̄_d1 > 2.3 ft).
+    """
+    ld1, ld2 = mean_drafts(p, draft_ft, theta_rad)
+    ws1 = ld1 / (2 * np.tan(np.radians(p.deadrise_bow_deg))) + p.ws0_ft
+    ws2 = ld2 / (2 * np.tan(np.radians(p.deadrise_stern_deg))) + p.ws0_ft
+    return np.clip(ws1, 0.0, p.ws_ft), np.clip(ws2, 0.0, p.ws_ft)
+
+
+@dataclass(frozen=True)
+class Loads:
+    """Every heave force (lbf) and pitch moment (ft lbf) of ch. II, by source."""
+
+    h_pres: np.ndarray
+    h_buoy1: np.ndarray
+    h_buoy2: np.ndarray
+    h_seal1: np.ndarray
+    h_seal2: np.ndarray
+    h_damp1: np.ndarray
+    h_damp2: np.ndarray
+    h_plan: np.ndarray
+    p_pres: np.ndarray
+    p_buoy1: np.ndarray
+    p_buoy2: np.ndarray
+    p_seal1: np.ndarray
+    p_seal2: np.ndarray
+    p_damp1: np.ndarray
+    p_damp2: np.ndarray
+    p_plan: np.ndarray
+
+    @property
+    def heave(self):
+        """Sum of hull forces, H_pres + H_buoy + H_seal + H_damp + H_plan (II-13 without W)."""
+        return sum(getattr(self, f.name) for f in fields(self) if f.name.startswith("h_"))
+
+    @property
+    def pitch(self):
+        """Sum of hull moments, P_pres + P_buoy + P_seal + P_damp + P_plan (II-32 without M_f0)."""
+        return sum(getattr(self, f.name) for f in fields(self) if f.name.startswith("p_"))
+
+
+def loads(p: CraftParams, draft_ft, theta_rad, pbbar_lbf_ft2, zdot_ft_s=0.0, omega_rad_s=0.0) -> Loads:
+    """Hull forces and moments at a draft, pitch, plenum pressure and motion (II-14 … II-40)."""
+    fwd, aft = arms(p)
+    rho_g = p.rho_slug_ft3 * p.g_ft_s2
+    # immersions cannot be negative: a hull section clear of the water carries nothing
+    ld1, ld2 = (np.maximum(d, 0.0) for d in end_drafts(p, draft_ft, theta_rad))
+    lbar1, lbar2 = (np.maximum(d, 0.0) for d in mean_drafts(p, draft_ft, theta_rad))
+    ws1, ws2 = sidewall_widths(p, draft_ft, theta_rad)
+
+    h_pres = -p.ab_ft2 * pbbar_lbf_ft2                                   # (II-14)
+    p_pres = -h_pres * (p.xcp_ft - p.xcg_ft)                             # (II-33)
+
+    h_buoy1 = -2 * rho_g * fwd * lbar1 * ws1                             # (II-16)
+    h_buoy2 = -2 * rho_g * aft * lbar2 * ws2                             # (II-18)
+    p_buoy1 = -0.5 * fwd * h_buoy1                                       # (II-34)
+    p_buoy2 = 0.5 * aft * h_buoy2                                        # (II-35)
+
+    xseal1 = p.seal_contact_factor * ld1                                 # (II-20)
+    xseal2 = p.seal_contact_factor * ld2                                 # (II-22)
+    h_seal1 = -pbbar_lbf_ft2 * p.width_ft * xseal1                       # (II-21)
+    h_seal2 = -p.sealp_lbf_ft2 * p.width_ft * xseal2                     # (II-23)
+    p_seal1 = -h_seal1 * (fwd - xseal1 / 2)                              # (II-36)
+    p_seal2 = h_seal2 * (aft + xseal2 / 2)                               # (II-37)
+
+    vbar1 = zdot_ft_s - fwd * omega_rad_s / 2                            # (II-26)
+    vbar2 = zdot_ft_s + aft * omega_rad_s / 2                            # (II-27)
+    c = 2 * p.cf * p.rho_slug_ft3
+    h_damp1 = -c * vbar1 * np.abs(vbar1) * lbar1 * fwd * ws1             # (II-28)
+    h_damp2 = -c * vbar2 * np.abs(vbar2) * lbar2 * aft * ws2             # (II-29)
+    p_damp1 = -(2 / 3) * fwd * h_damp1                                   # (II-38)
+    p_damp2 = (2 / 3) * aft * h_damp2                                    # (II-39)
+
+    h_plan = -(p.cla / 2) * p.rho_slug_ft3 * p.speed_ft_s**2 * (ws1 + ws2) * p.length_ft * theta_rad  # (II-30, 31)
+    p_plan = p.planing_arm_ft * h_plan                                   # (II-40)
+
+    return Loads(h_pres, h_buoy1, h_buoy2, h_seal1, h_seal2, h_damp1, h_damp2, h_plan,
+                 p_pres, p_buoy1, p_buoy2, p_seal1, p_seal2, p_damp1, p_damp2, p_plan)
+
+
+def pressure(p: CraftParams, x):
+    """Plenum gauge pressure P̄_b of a state x = (z, ż, θ, ω, M_b) (II-1, II-7 … II-9)."""
+    z, _, theta, _, mb = x
+    return plenum.gauge_pressure(p, mb, plenum.plenum_volume(p, z + p.zs_ft, theta))
+
+
+def derivative(p: CraftParams, x, force_lbf=0.0, moment_ft_lbf=0.0):
+    """State derivative ẋ = f(x) of the non-linear model (II-12, II-13, II-32).
+
+    ``force_lbf`` (positive down) and ``moment_ft_lbf`` (positive bow up) are external loads about
+    the C.G.: a weight change, wave forcing.  The residual moment M_f0 is included, as in the
+    listings' trim (RES2).
+    """
+    z, zdot, theta, omega, _ = x
+    pbbar = pressure(p, x)
+    f = loads(p, z + p.zs_ft, theta, pbbar, zdot, omega)
+    z2dot = (f.heave + p.weight_lbf + force_lbf) / p.mass_slug
+    alfa = (f.pitch + p.mf0_ft_lbf + moment_ft_lbf) / p.iyy_slug_ft2
+    return np.array([zdot, z2dot, omega, alfa, plenum.mass_flow(p, pbbar)])

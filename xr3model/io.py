@@ -1,0 +1,134 @@
+"""Dataset conventions: one table of long names and units, provenance attributes, atomic netCDF.
+
+Every variable and coordinate a study writes takes its ``long_name`` and ``units`` (UDUNITS spelling)
+from :data:`ATTRS`; :func:`annotate` refuses a dataset with a name that is not in the table, so no
+number reaches a file without its unit.  Nothing that changes from run to run (a time stamp) is
+written, so the same inputs give the same bytes.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+from pathlib import Path
+
+import xarray as xr
+
+from .params import CraftParams, describe, field_names
+
+ATTRS: dict[str, tuple[str, str]] = {
+    # coordinates
+    "time_s": ("time after the step", "s"),
+    "model": ("model", ""),
+    "source": ("source of the value", ""),
+    "mode": ("mode of the linear model", ""),
+    "eig": ("eigenvalue index, by |lambda| descending", ""),
+    "speed_kts": ("craft speed", "kt"),
+    "weight_lbf": ("craft weight", "lbf"),
+    "row": ("row of the minimal state matrix", ""),
+    "col": ("column of the minimal state matrix", ""),
+    # trim
+    "pbbar_lbf_ft2": ("plenum gauge pressure P_bbar", "lbf ft-2"),
+    "draft_in": ("draft at the C.G., L_d", "in"),
+    "theta_deg": ("pitch angle, bow up", "degree"),
+    "mb_slug": ("plenum air mass M_b", "slug"),
+    "omega_p_rad_s": ("natural frequency of the pitch mode", "rad s-1"),
+    "residual_force_lbf": ("trim residual heave force (RES1)", "lbf"),
+    "residual_moment_ft_lbf": ("trim residual pitch moment (RES2)", "ft lbf"),
+    "trim_ok": ("1 where an equilibrium with the hull in the water exists", "1"),
+    "omega_n_rad_s": ("mode natural frequency |lambda|", "rad s-1"),
+    "zeta": ("mode damping ratio -Re(lambda)/|lambda|", "1"),
+    "eigenvalue_real": ("real part of the eigenvalue", "s-1"),
+    "eigenvalue_imag": ("imaginary part of the eigenvalue", "s-1"),
+    "a_analytic": ("minimal state matrix from the ch. III influence coefficients", ""),
+    "a_numerical": ("minimal state matrix by central differences of the non-linear model", ""),
+    # time domain (ch. IV.C)
+    "z2dot_ft_s2": ("C.G. vertical acceleration, down", "ft s-2"),
+    "omega_deg_s": ("pitch rate, bow up", "degree s-1"),
+    "lm_draft_in": ("Loads and Motions draft (listing LDI, repaired)", "in"),
+    "lm_theta_deg": ("Loads and Motions pitch angle (listing TH1, repaired)", "degree"),
+    "lm_omega_deg_s": ("Loads and Motions pitch rate, central differences of TH1", "degree s-1"),
+    "err_lm_draft_pct": ("draft error against Loads and Motions, 2(a-b)/(a+b)", "percent"),
+    "err_lm_theta_pct": ("pitch error against Loads and Motions, 2(a-b)/(a+b)", "percent"),
+    "err_lm_omega_pct": ("pitch-rate error against Loads and Motions, 2(a-b)/(a+b)", "percent"),
+    "err_nl_pbbar_pct": ("P_bbar error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
+    "err_nl_z2dot_pct": ("C.G. acceleration error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
+    "err_nl_draft_pct": ("draft error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
+    "err_nl_omega_pct": ("pitch-rate error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
+    "err_nl_theta_pct": ("pitch error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
+}
+
+
+#: Prefixes for a quantity of :data:`ATTRS` seen in another role.
+PREFIXES = {"table_": "TABLE OF OPERATING PARAMETERS: "}
+
+
+def _attrs(name: str) -> tuple[str, str] | None:
+    if name in ATTRS:
+        return ATTRS[name]
+    for prefix, words in PREFIXES.items():
+        if name.startswith(prefix) and name[len(prefix):] in ATTRS:
+            long_name, units = ATTRS[name[len(prefix):]]
+            return words + long_name, units
+    return None
+
+
+def annotate(ds: xr.Dataset) -> xr.Dataset:
+    """Set ``long_name`` and ``units`` on every variable and coordinate from :data:`ATTRS`."""
+    names = list(ds.data_vars) + list(ds.coords)
+    missing = [n for n in names if _attrs(n) is None]
+    if missing:
+        raise KeyError(f"no long_name/units in xr3model.io.ATTRS for {', '.join(missing)}")
+    for name in names:
+        long_name, units = _attrs(name)
+        ds[name].attrs.update(long_name=long_name, units=units)
+    return ds
+
+
+def _git_commit() -> str:
+    root = Path(__file__).resolve().parents[1]
+    try:
+        out = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
+                             text=True, timeout=10)
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return (out.stdout.strip() + ("-dirty" if dirty else "")) if out.returncode == 0 else "unknown"
+
+
+def _lock_sha256() -> str:
+    lock = Path(__file__).resolve().parents[1] / "environment-lock.txt"
+    return hashlib.sha256(lock.read_bytes()).hexdigest() if lock.exists() else "unknown"
+
+
+def provenance(ds: xr.Dataset, params: CraftParams, study: str, **study_params) -> xr.Dataset:
+    """Attach what made the dataset: every parameter (with its unit), the code, the environment and
+    the command that reruns it (craft parameters that differ from the thesis defaults, and every
+    study parameter)."""
+    from . import __version__
+    changed = {n: getattr(params, n) for n in field_names() if getattr(params, n) != getattr(CraftParams(), n)}
+    command = " ".join(["xr3 studies run", study] + [f"-p {k} {v}" for k, v in {**changed, **study_params}.items()])
+    ds.attrs.update(study=study, xr3model_version=__version__, git_commit=_git_commit(),
+                    environment_lock_sha256=_lock_sha256(), command=command, Conventions="CF-1.8")
+    for name in field_names():
+        ds.attrs[f"param_{name}"] = getattr(params, name)
+        ds.attrs[f"param_{name}_units"] = describe(name)["unit"]
+    for name, value in study_params.items():
+        ds.attrs[f"study_{name}"] = value if isinstance(value, (int, float, str)) and not isinstance(value, bool) else str(value)
+    return ds
+
+
+def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write ``ds`` to ``path`` atomically: a temporary file in the same folder, renamed when complete,
+    so an interrupted or failed write leaves no partial file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4")
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path

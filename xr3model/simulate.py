@@ -1,0 +1,101 @@
+"""Time-domain runs of the linear and the non-linear model (ch. IV.B–C).
+
+The thesis's validation case: the craft trimmed at W, then a step weight reduction W_step at t = 0,
+so the craft of weight W − W_step starts from the W trim.  The linear model is run as the listing
+does, as the 9-state system of Fig 4 with the initial C.G. and pitch accelerations carrying the step
+and any trim residual (Z2DOT0 = RES1/M − G W_step/(W − W_step), ALFO = RES2/I_yy); the non-linear
+model (ch. II) is integrated by scipy's ``solve_ivp`` from the same trim.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control
+import numpy as np
+import xarray as xr
+from scipy.integrate import solve_ivp
+
+from . import forces, thesis
+from .linear import LinearModel, linearize
+from .params import CraftParams
+from .trim import OperatingPoint, trim
+
+#: The quantities the thesis plots in Figs 5–14, and how to get them from the minimal outputs.
+SERIES = ("pbbar_lbf_ft2", "z2dot_ft_s2", "draft_in", "omega_deg_s", "theta_deg")
+
+
+@dataclass(frozen=True)
+class StepRun:
+    """One step-weight run: the trim it starts from, the models' series on a common time grid."""
+
+    op: OperatingPoint
+    model: LinearModel
+    time_s: np.ndarray
+    linear: dict[str, np.ndarray]
+    linear_minimal: dict[str, np.ndarray]
+    nonlinear: dict[str, np.ndarray]
+
+
+def _series(p: CraftParams, z, theta, omega, pbbar, z2dot) -> dict[str, np.ndarray]:
+    return dict(pbbar_lbf_ft2=pbbar, z2dot_ft_s2=z2dot, draft_in=12.0 * (z + p.zs_ft),
+                omega_deg_s=np.degrees(omega), theta_deg=np.degrees(theta))
+
+
+def weight_step(p: CraftParams, wstep_lbf: float = 100.0, t_end_s: float = 3.0, dt_s: float = 0.05,
+                trim_method: str = "root") -> StepRun:
+    """The ch. IV.C run: trim ``p``, remove ``wstep_lbf`` at t = 0, follow both models to ``t_end_s``."""
+    if not 0 < dt_s <= t_end_s:
+        raise ValueError(f"dt_s={dt_s!r} must satisfy 0 < dt_s <= t_end_s={t_end_s!r}")
+    if not -p.weight_lbf < wstep_lbf < p.weight_lbf:
+        raise ValueError(f"wstep_lbf={wstep_lbf!r} must lie in (-weight_lbf, weight_lbf) = "
+                         f"(-{p.weight_lbf:g}, {p.weight_lbf:g}) lbf")
+    op = trim(p, trim_method)
+    after = p.replace(weight_lbf=p.weight_lbf - wstep_lbf)       # M = (W − W_step)/G, as the listing
+    lm = linearize(op, after)
+    time = np.linspace(0.0, t_end_s, int(round(t_end_s / dt_s)) + 1)
+    x0 = op.state
+    f0 = forces.derivative(after, x0)                            # (0, z̈0, 0, α0, Ṁ_b0 = 0)
+
+    # the thesis's way: Fig 4, unforced, the step carried by the initial accelerations
+    x9 = np.array([x0[0], 0.0, f0[1], x0[2], 0.0, f0[3], op.pbbar_lbf_ft2, x0[4], f0[4]])
+    y9 = control.initial_response(lm.thesis_statespace(), time, x9).outputs
+    z, _, z2dot, theta, omega, _, pbbar, _, _ = y9
+    linear = _series(p, z, theta, omega, pbbar, z2dot)
+
+    # the same linear physics in the minimal state, forced by the constant f(x0)
+    sys = control.ss(lm.a, f0.reshape(5, 1), lm.c, np.zeros((lm.c.shape[0], 1)))
+    dy = control.forced_response(sys, time, np.ones_like(time)).outputs   # deviations from trim
+    minimal = _series(p, x0[0] + dy[0], x0[2] + dy[2], dy[3], op.pbbar_lbf_ft2 + dy[5], f0[1] + dy[6])
+
+    sol = solve_ivp(lambda t, x: forces.derivative(after, x), (0.0, t_end_s), x0, t_eval=time,
+                    method="DOP853", rtol=1e-10, atol=1e-12)
+    if not sol.success:
+        raise RuntimeError(f"non-linear integration failed: {sol.message}")
+    zn, _, thn, omn, _ = sol.y
+    rates = np.array([forces.derivative(after, xi) for xi in sol.y.T])
+    nonlinear = _series(p, zn, thn, omn, forces.pressure(after, sol.y), rates[:, 1])
+    return StepRun(op=op, model=lm, time_s=time, linear=linear, linear_minimal=minimal, nonlinear=nonlinear)
+
+
+def relative_error_pct(a, b):
+    """The thesis's error, 2 (a − b)/(a + b), in percent (ch. IV.C)."""
+    return 200.0 * (a - b) / (a + b)
+
+
+def step_dataset(run: StepRun) -> xr.Dataset:
+    """The run as a dataset on (model, time_s), with the Loads and Motions series of the listing and
+    the errors of ch. IV.C (linear and non-linear against Loads and Motions; linear against non-linear)."""
+    models = {"linear": run.linear, "nonlinear": run.nonlinear}
+    ds = xr.Dataset({k: (("model", "time_s"), np.array([m[k] for m in models.values()])) for k in SERIES},
+                    coords={"model": list(models), "time_s": run.time_s})
+    t_lm, draft_lm, theta_lm = thesis.loads_and_motions_step()
+    lm = xr.Dataset({"lm_draft_in": ("time_s", draft_lm), "lm_theta_deg": ("time_s", theta_lm),
+                     "lm_omega_deg_s": ("time_s", np.gradient(theta_lm, t_lm))}, coords={"time_s": t_lm})
+    ds = ds.merge(lm.reindex(time_s=run.time_s, method="nearest", tolerance=1e-9))   # NaN off the 0.05 s grid
+    for short, name in (("draft", "draft_in"), ("theta", "theta_deg"), ("omega", "omega_deg_s")):
+        ds[f"err_lm_{short}_pct"] = relative_error_pct(ds[name], ds[f"lm_{name}"])
+    lin, non = ds.sel(model="linear", drop=True), ds.sel(model="nonlinear", drop=True)
+    for short, name in zip(("pbbar", "z2dot", "draft", "omega", "theta"), SERIES):
+        ds[f"err_nl_{short}_pct"] = relative_error_pct(lin[name], non[name])
+    return ds
