@@ -40,9 +40,9 @@ class CraftParams:
     weight_lbf: float = _p(6500.0, "lbf", 0.0, 20000.0, "craft weight W",
                            "ch. IV.B (6500 lb); listing PARAMETER W=6500", lo_open=True)
     # --- craft parameters (the tuned set of ch. IV.B) -------------------------------------------
-    xcg_ft: float = _p(-0.125, "ft", -10.0, 10.0, "C.G. ahead of the geometric centre, Xcg",
+    xcg_ft: float = _p(-0.125, "ft", -50.0, 50.0, "C.G. ahead of the geometric centre, Xcg",
                        "listings 1-2 XCG=-.125 (ch. IV.B's 9.825 ft from the transom would be -0.175)")
-    xcp_ft: float = _p(0.4, "ft", -10.0, 10.0, "centre of pressure ahead of the geometric centre, Xcp",
+    xcp_ft: float = _p(0.4, "ft", -50.0, 50.0, "centre of pressure ahead of the geometric centre, Xcp",
                        "listings PARAMETER XCP=.4")
     cla: float = _p(1.5, "1", 0.0, 10.0, "planing lift-curve slope C_la (II-30)",
                     "Table of operating parameters; listings CV=1.5")

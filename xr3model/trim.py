@@ -78,20 +78,46 @@ def _initial_draft(p: CraftParams, pbbar: float) -> float:
     return (p.weight_lbf - p.ab_ft2 * pbbar) / (2 * p.rho_slug_ft3 * p.g_ft_s2 * p.ws_ft * p.length_ft)
 
 
-def _solve_root(p: CraftParams, pbbar: float):
-    fun = lambda x: residuals(p, pbbar, *x)
-    start = np.array([max(_initial_draft(p, pbbar), 0.1), 0.0])
-    sol = optimize.root(fun, start, method="hybr", options=dict(xtol=1e-14))
-    x, n = sol.x, sol.nfev
-    for _ in range(20):                       # Newton polish on a finite-difference Jacobian
+def _physical(p: CraftParams, x) -> bool:
+    """Hull in the water at both ends and a plenum left: the equilibrium the thesis looks for."""
+    bow, stern = forces.end_drafts(p, *x)
+    return bool(min(bow, stern) > 0 and plenum.plenum_volume(p, *x) > 0)
+
+
+def _newton(fun, x, steps: int = 20):
+    """Newton polishing on a central-difference Jacobian, to a tenth of the tolerances."""
+    for _ in range(steps):
         r = fun(x)
         if abs(r[0]) < FORCE_TOL_LBF / 10 and abs(r[1]) < MOMENT_TOL_FT_LBF / 10:
             break
         h = 1e-7 * np.maximum(np.abs(x), 1e-3)
-        jac = np.column_stack([(fun(x + h[i] * np.eye(2)[i]) - r) / h[i] for i in range(2)])
+        jac = np.column_stack([(fun(x + h[i] * np.eye(2)[i]) - fun(x - h[i] * np.eye(2)[i])) / (2 * h[i])
+                               for i in range(2)])
         x = x - np.linalg.solve(jac, r)
-        n += 3
-    return x, n
+    return x
+
+
+def _solve_root(p: CraftParams, pbbar: float):
+    """Hybrid Powell from a few starts (the residual has kinks where a section leaves the water), keeping
+    the first root with the hull in the water; else the start that came closest, for the error."""
+    fun = lambda x: residuals(p, pbbar, *x)
+    starts = [(d, t) for d in (max(_initial_draft(p, pbbar), 0.3), 0.7, 1.2, 0.3) for t in (0.0, 0.03, -0.03)]
+    best, best_norm, n = np.array(starts[0], dtype=float), np.inf, 0
+    for start in starts:
+        sol = optimize.root(fun, np.array(start), method="hybr", options=dict(xtol=1e-14))
+        n += sol.nfev
+        try:
+            x = _newton(fun, sol.x)
+        except np.linalg.LinAlgError:
+            continue
+        norm = np.abs(fun(x)).max()
+        if not (np.all(np.isfinite(x)) and 0 < x[0] < 10 * p.zs_ft and abs(x[1]) < 0.5):
+            continue                          # wandered off: no draft or pitch the model means
+        if np.all(np.isfinite(x)) and _physical(p, x) and abs(fun(x)[0]) < FORCE_TOL_LBF and abs(fun(x)[1]) < MOMENT_TOL_FT_LBF:
+            return x, n
+        if norm < best_norm:
+            best, best_norm = x, norm
+    return best, n
 
 
 def _solve_thesis(p: CraftParams, pbbar: float, gain: float = 1.85, iterations: int = 250):
@@ -135,7 +161,9 @@ def trim(p: CraftParams, method: str = "root") -> OperatingPoint:
     if not np.all(np.isfinite(r)) or not np.isfinite(draft + theta):
         raise TrimError(f"trim ({method}) diverged at {p.weight_lbf:g} lbf, {p.speed_kts:g} kts", *r)
     if method == "root" and (abs(r[0]) >= FORCE_TOL_LBF or abs(r[1]) >= MOMENT_TOL_FT_LBF):
-        raise TrimError(f"trim did not converge at {p.weight_lbf:g} lbf, {p.speed_kts:g} kts", *r)
+        raise TrimError(f"trim did not converge at {p.weight_lbf:g} lbf, {p.speed_kts:g} kts: no equilibrium "
+                        f"found from {iterations} residual evaluations; the closest point has draft "
+                        f"{draft:.3g} ft, pitch {np.degrees(theta):.3g} deg", *r)
     bow, stern = forces.end_drafts(p, draft, theta)
     if vb <= 0:
         raise TrimError(f"no equilibrium at {p.weight_lbf:g} lbf: the cushion cannot lift the craft "

@@ -1,0 +1,41 @@
+"""Dataset conventions: units everywhere, atomic writes, identical bytes for identical inputs."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from xr3model import CraftParams, io
+
+
+def small():
+    return xr.Dataset({"draft_in": ("speed_kts", np.array([8.4, 8.5]))}, coords={"speed_kts": [10.0, 20.0]})
+
+
+def test_annotate_sets_units_and_refuses_unknown_names():
+    ds = io.annotate(small())
+    assert ds.draft_in.attrs["units"] == "in" and ds.speed_kts.attrs["units"] == "kt"
+    with pytest.raises(KeyError, match="mystery"):
+        io.annotate(small().assign(mystery=("speed_kts", [1.0, 2.0])))
+
+
+def test_write_is_atomic(tmp_path, monkeypatch):
+    target = tmp_path / "out.nc"
+
+    def broken(self, path, **kw):
+        open(path, "wb").write(b"half a file")
+        raise OSError("disk full")
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", broken)
+    with pytest.raises(OSError, match="disk full"):
+        io.write_netcdf(io.annotate(small()), target)
+    assert list(tmp_path.iterdir()) == []                         # nothing half-written is left
+
+
+def test_same_inputs_same_bytes(tmp_path):
+    ds = io.provenance(io.annotate(small()), CraftParams(speed_kts=30.0), "demo", dt_s=0.05)
+    a, b = io.write_netcdf(ds, tmp_path / "a.nc"), io.write_netcdf(ds, tmp_path / "b.nc")
+    assert a.read_bytes() == b.read_bytes()
+    back = xr.open_dataset(a)
+    assert back.attrs["param_speed_kts"] == 30.0 and back.attrs["param_speed_kts_units"] == "kt"
+    assert back.attrs["command"] == "xr3 studies run demo -p speed_kts 30.0 -p dt_s 0.05"
+    assert len(back.attrs["environment_lock_sha256"]) == 64

@@ -1,0 +1,73 @@
+"""The equilibrium (ch. IV.A): residuals, the thesis's table, the thesis's own iteration, failures."""
+
+import importlib
+
+import numpy as np
+import pytest
+
+from xr3model import CraftParams, TrimError, forces, thesis, trim
+
+
+def test_root_is_an_equilibrium_of_the_nonlinear_model(params, op):
+    # every component of the state derivative of ch. II vanishes at the trim state
+    xdot = forces.derivative(params, op.state)
+    assert abs(xdot[1]) * params.mass_slug < 1e-6                  # lbf
+    assert abs(xdot[3]) * params.iyy_slug_ft2 < 1e-6               # ft lbf
+    assert abs(xdot[4]) < 1e-12                                    # slug/s: fans balance the leak
+    assert xdot[0] == xdot[2] == 0.0
+    assert abs(op.residual_force_lbf) < 1e-6 and abs(op.residual_moment_ft_lbf) < 1e-6
+
+
+@pytest.mark.parametrize("key", ["pbbar_lbf_ft2", "draft_in", "theta_deg"])
+def test_trim_against_the_table(op, key):
+    claim, tol = thesis.TRIM_TABLE_LINEAR[key], thesis.TRIM_TOLERANCE[key]
+    ours = {"pbbar_lbf_ft2": op.pbbar_lbf_ft2, "draft_in": op.draft_in, "theta_deg": op.theta_deg}[key]
+    assert tol.holds(ours, claim.value), f"{key}: ours {ours:.4f}, thesis {claim.value} ({claim.source}), {tol.describe()}"
+
+
+def test_thesis_iteration_stops_where_the_thesis_says(params, op):
+    # ch. IV.A.2: "after two hundred iterations residuals on the order of ten lbf and ten ft-lbf may still be observed"
+    it = trim(params, method="thesis")
+    assert it.iterations == 250
+    assert 1.0 < abs(it.residual_force_lbf) < 30.0 and 1.0 < abs(it.residual_moment_ft_lbf) < 30.0
+    # and it sits close to, but not on, the true root
+    assert 1e-4 < abs(it.draft_in / op.draft_in - 1) < 0.01
+    assert abs(it.theta_deg / op.theta_deg - 1) < 0.01
+    assert it.pbbar_lbf_ft2 == op.pbbar_lbf_ft2
+
+
+@pytest.mark.parametrize("speed", [0.0, 10.0, 30.0, 40.0])
+@pytest.mark.parametrize("weight", [5500.0, 6500.0, 8000.0])
+def test_trim_converges_over_the_envelope(speed, weight):
+    op = trim(CraftParams(speed_kts=speed, weight_lbf=weight))
+    assert abs(op.residual_force_lbf) < 1e-6 and abs(op.residual_moment_ft_lbf) < 1e-6
+    assert op.vb_ft3 > 0 and op.draft_ft > 0
+
+
+def test_heavier_craft_sits_deeper():
+    drafts = [trim(CraftParams(weight_lbf=w)).draft_ft for w in (5500.0, 6500.0, 7500.0)]
+    assert drafts[0] < drafts[1] < drafts[2]
+
+
+def test_a_craft_too_light_for_its_hull_says_so():
+    # at 5000 lb the cushion carries all but 30 lbf: no balance keeps both ends of the hull in the water
+    with pytest.raises(TrimError, match="(no equilibrium at 5000 lbf.*hull in the water|did not converge at 5000 lbf)"):
+        trim(CraftParams(weight_lbf=5000.0))
+
+
+def test_a_weight_the_cushion_cannot_lift_says_so():
+    with pytest.raises(TrimError, match="cushion cannot lift") as err:
+        trim(CraftParams(weight_lbf=19000.0))
+    assert np.isfinite(err.value.residual_force_lbf)
+
+
+def test_non_convergence_raises_with_residuals(monkeypatch, params):
+    monkeypatch.setattr(importlib.import_module("xr3model.trim"), "_solve_root", lambda p, pb: (np.array([0.7, 0.02]), 1))
+    with pytest.raises(TrimError, match="did not converge") as err:
+        trim(params)
+    assert abs(err.value.residual_force_lbf) > 1e-6
+
+
+def test_unknown_method(params):
+    with pytest.raises(ValueError, match="method='newton'.*'root', 'thesis'"):
+        trim(params, method="newton")
