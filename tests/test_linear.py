@@ -79,3 +79,16 @@ def test_pitch_frequency_follows_the_linear_resonances_of_chapter_V(speed):
     claim = thesis.LINEAR_PITCH_RESONANCE[speed]
     ours = {m.name: m for m in linearize(trim(CraftParams(speed_kts=speed))).modes()}["pitch"].omega_n_rad_s
     assert ours == pytest.approx(claim.value, rel=0.05), f"{speed} kts: ours {ours:.3f}, thesis {claim.value} ({claim.source})"
+
+
+def test_overdamped_heave_pressure_mode_is_named_and_described():
+    # 7500 lb at rest: the heave-pressure pair splits into two real roots; pitch stays a pair
+    lm = linearize(trim(CraftParams(weight_lbf=7500.0, speed_kts=0.0)))
+    modes = {m.name: m for m in lm.modes()}
+    assert set(modes) == {"heave-pressure", "pitch", "real"}
+    l1, l2 = modes["heave-pressure"].eigenvalues
+    assert l1.imag == l2.imag == 0 and modes["heave-pressure"].zeta > 1
+    # a second-order mode with these roots: s^2 + 2 zeta wn s + wn^2 = (s - l1)(s - l2)
+    wn, zeta = modes["heave-pressure"].omega_n_rad_s, modes["heave-pressure"].zeta
+    assert np.allclose(np.roots([1, 2 * zeta * wn, wn**2]), sorted([l1.real, l2.real]))
+    assert modes["pitch"].eigenvalue.imag > 2

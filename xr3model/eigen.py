@@ -17,6 +17,7 @@ from .params import CraftParams
 from .trim import TrimError, trim
 
 MODES = ("heave-pressure", "pitch", "real")
+PER_MODE = ("omega_n_rad_s", "zeta", "mode_eigenvalue_real", "mode_eigenvalue_imag")
 
 
 def _point(p: CraftParams, method: str = "root") -> dict:
@@ -29,6 +30,8 @@ def _point(p: CraftParams, method: str = "root") -> dict:
                 residual_moment_ft_lbf=op.residual_moment_ft_lbf,
                 omega_n_rad_s=[modes[n].omega_n_rad_s if n in modes else np.nan for n in MODES],
                 zeta=[modes[n].zeta if n in modes else np.nan for n in MODES],
+                mode_eigenvalue_real=[modes[n].eigenvalue.real if n in modes else np.nan for n in MODES],
+                mode_eigenvalue_imag=[modes[n].eigenvalue.imag if n in modes else np.nan for n in MODES],
                 eigenvalue_real=ev.real, eigenvalue_imag=ev.imag)
 
 
@@ -45,8 +48,8 @@ def sweep(base: CraftParams, **grid) -> xr.Dataset:
               for combo in itertools.product(*axes)]          # validates every value first
     scalar = ("pbbar_lbf_ft2", "draft_in", "theta_deg", "mb_slug", "residual_force_lbf", "residual_moment_ft_lbf")
     out = {k: np.full(shape, np.nan) for k in scalar}
-    out.update(omega_n_rad_s=np.full(shape + (3,), np.nan), zeta=np.full(shape + (3,), np.nan),
-               eigenvalue_real=np.full(shape + (5,), np.nan), eigenvalue_imag=np.full(shape + (5,), np.nan))
+    out.update({k: np.full(shape + (len(MODES),), np.nan) for k in PER_MODE})
+    out.update(eigenvalue_real=np.full(shape + (5,), np.nan), eigenvalue_imag=np.full(shape + (5,), np.nan))
     ok = np.zeros(shape, dtype=np.int8)
     for index, p in zip(np.ndindex(*shape), points):
         try:
@@ -57,7 +60,7 @@ def sweep(base: CraftParams, **grid) -> xr.Dataset:
         for k, v in values.items():
             out[k][index] = v
     dims = tuple(names)
-    data = {k: (dims + (("mode",) if k in ("omega_n_rad_s", "zeta") else ("eig",) if k.startswith("eig") else ()), v)
+    data = {k: (dims + (("mode",) if k in PER_MODE else ("eig",) if k.startswith("eigenvalue") else ()), v)
             for k, v in out.items()}
     data["trim_ok"] = (dims, ok)
     return xr.Dataset(data, coords={**dict(zip(names, axes)), "mode": list(MODES), "eig": np.arange(5)})

@@ -39,6 +39,8 @@ ATTRS: dict[str, tuple[str, str]] = {
     "trim_ok": ("1 where an equilibrium with the hull in the water exists", "1"),
     "omega_n_rad_s": ("mode natural frequency |lambda|", "rad s-1"),
     "zeta": ("mode damping ratio -Re(lambda)/|lambda|", "1"),
+    "mode_eigenvalue_real": ("real part of the mode's eigenvalue (upper member of a pair)", "s-1"),
+    "mode_eigenvalue_imag": ("imaginary part of the mode's eigenvalue (upper member of a pair)", "s-1"),
     "eigenvalue_real": ("real part of the eigenvalue", "s-1"),
     "eigenvalue_imag": ("imaginary part of the eigenvalue", "s-1"),
     "a_analytic": ("minimal state matrix from the ch. III influence coefficients", ""),

@@ -138,12 +138,16 @@ def coefficients(op: OperatingPoint, params: CraftParams | None = None) -> Coeff
 
 @dataclass(frozen=True)
 class Mode:
-    """One mode of the linear model: a conjugate pair or a real root."""
+    """One mode of the linear model: a conjugate pair, an overdamped pair of real roots, or a real root."""
 
     name: str
-    eigenvalue: complex           # the one with Im ≥ 0
-    omega_n_rad_s: float          # |λ|
-    zeta: float                   # −Re λ / |λ|  (±1 for a real root)
+    eigenvalues: tuple[complex, ...]  # the pair's upper member, both real roots, or the one root
+    omega_n_rad_s: float              # |λ|, or √(λ1 λ2) for an overdamped pair
+    zeta: float                       # −Re λ / |λ|, or −(λ1 + λ2)/(2 ω_n); ±1 for a real root
+
+    @property
+    def eigenvalue(self) -> complex:
+        return self.eigenvalues[0]
 
 
 @dataclass(frozen=True)
@@ -179,17 +183,27 @@ class LinearModel:
 
 def name_modes(ev: np.ndarray) -> list[Mode]:
     """Name eigenvalues as ch. III.F does: the fast heave–pressure pair (near −30 ± 30j), the lightly
-    damped pitch pair (near 0 ± 4j) and the real plenum root (near −0.5).  Pairs are told apart by
-    |λ|; roots that are not in that pattern are named by kind and rank."""
+    damped pitch pair (near 0 ± 4j) and the real plenum root (near −0.5).
+
+    The slowest real root is the plenum root.  Of the other four, two complex pairs are told apart by
+    |λ| (heave–pressure the faster); one complex pair with two real roots is the pitch pair beside an
+    overdamped heave–pressure mode (heavy craft, low speed), described by ω_n = √(λ1 λ2) and
+    ζ = −(λ1 + λ2)/(2 ω_n).  Any other pattern is named by kind and rank.
+    """
     ev = np.asarray(ev, dtype=complex)
     tol = 1e-9 * max(1.0, np.abs(ev).max())
     upper = sorted((l for l in ev if l.imag > tol), key=abs, reverse=True)
     real = sorted((complex(l.real, 0.0) for l in ev if abs(l.imag) <= tol), key=abs, reverse=True)
-    pair_names = ["heave-pressure", "pitch"] if len(upper) == 2 else [f"pair {i + 1}" for i in range(len(upper))]
-    real_names = ["real"] if len(real) == 1 else [f"real {i + 1}" for i in range(len(real))]
-    out = [Mode(n, l, abs(l), -l.real / abs(l)) for n, l in zip(pair_names, upper)]
-    out += [Mode(n, l, abs(l), -np.sign(l.real)) for n, l in zip(real_names, real)]
-    return out
+    pair = lambda name, l: Mode(name, (l,), abs(l), -l.real / abs(l))
+    root = lambda name, l: Mode(name, (l,), abs(l), -np.sign(l.real))
+    if len(upper) == 2 and len(real) == 1:
+        return [pair("heave-pressure", upper[0]), pair("pitch", upper[1]), root("real", real[0])]
+    if len(upper) == 1 and len(real) == 3 and real[0].real < 0 and real[1].real < 0:
+        wn = float(np.sqrt(real[0].real * real[1].real))
+        return [Mode("heave-pressure", (real[0], real[1]), wn, -(real[0].real + real[1].real) / (2 * wn)),
+                pair("pitch", upper[0]), root("real", real[2])]
+    return ([pair(f"pair {i + 1}", l) for i, l in enumerate(upper)]
+            + [root(f"real {i + 1}", l) for i, l in enumerate(real)])
 
 
 def linearize(op: OperatingPoint, params: CraftParams | None = None) -> LinearModel:
