@@ -1,10 +1,17 @@
 format: jb-book
 root: intro
 parts:
-  - caption: The thesis, chapter by chapter
+  - caption: The operating point and the time domain (ch. II–IV)
     chapters:
       - file: chapters/trim_table
       - file: chapters/time_validation
+  - caption: The frequency domain (ch. V–VI)
+    chapters:
+      - file: chapters/bode_ahead
+      - file: chapters/wavelength_nulls
+      - file: chapters/bode_cross
+      - file: chapters/bode_following
+      - file: chapters/pitch_spectra
   - caption: Notes
     chapters:
       - file: reading_the_source

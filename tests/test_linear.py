@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, forces, linearize, thesis, trim
+from xr3model import CraftParams, claims, forces, linearize, thesis, trim
 from xr3model.linear import numerical_jacobian
 
 Z, ZDOT, THETA, OMEGA, MB = range(5)
@@ -67,7 +67,7 @@ def test_mode_pattern_of_chapter_III_F(model):
 
 
 def test_pitch_frequency_against_the_table(model):
-    claim, tol = thesis.TRIM_TABLE_LINEAR["omega_p_rad_s"], thesis.TRIM_TOLERANCE["omega_p_rad_s"]
+    claim, tol = thesis.TRIM_TABLE_LINEAR["omega_p_rad_s"], claims.TRIM_TOLERANCE["omega_p_rad_s"]
     ours = {m.name: m for m in model.modes()}["pitch"].omega_n_rad_s
     assert tol.holds(ours, claim.value), f"ours {ours:.3f} rad/s, thesis {claim.value}"
 

@@ -32,7 +32,11 @@ def executed(tmp_path_factory):
     trim_nb, trim_ds = run_study("trim_table", tmp, speed_min_kts=0.0, speed_max_kts=30.0, speed_step_kts=10.0,
                                  sweep_weights_lbf=[6500.0])
     time_nb, time_ds = run_study("time_validation", tmp, t_end_s=1.0)
-    return tmp, {"trim_table": trim_ds, "time_validation": time_ds}
+    datasets = {"trim_table": trim_ds, "time_validation": time_ds}
+    for name in ("bode_ahead", "wavelength_nulls", "bode_cross", "bode_following", "pitch_spectra"):
+        datasets[name] = run_study(name, tmp, n_frequencies=400)[1]
+    assert set(datasets) == set(runner.available())              # every study is exercised
+    return tmp, datasets
 
 
 def test_trim_table_dataset(executed):
@@ -51,6 +55,28 @@ def test_time_validation_dataset(executed):
     assert_annotated(ds)
     assert float(ds.time_s[-1]) == 1.0 and list(ds.model.values) == ["linear", "nonlinear"]
     assert float(ds.lm_draft_in.isel(time_s=0)) == 8.55
+
+
+def test_frequency_datasets(executed):
+    from xr3model import io
+    ds = executed[1]
+    for name in ("bode_ahead", "wavelength_nulls", "bode_cross", "bode_following", "pitch_spectra"):
+        assert_annotated(ds[name])
+    back = io.open_dataset(executed[0] / "results" / "bode_ahead.nc")
+    assert back.heave.dtype == complex and back.sizes["omega_e"] == 400
+    assert list(back.speed_kts.values) == [10.0, 20.0, 30.0]
+    assert set(ds["bode_following"].encounter_branch.values.ravel()) == {0, 1, 2}
+    assert list(ds["bode_cross"].hull_wavenumber.values) == ["thesis", "projected"]
+    assert float(ds["pitch_spectra"].speed_kts[0]) == 15.0
+
+
+def test_chapters_end_with_their_claims(executed):
+    import nbformat
+    for name in ("trim_table", "bode_ahead", "pitch_spectra"):
+        nb = nbformat.read(executed[0] / "chapters" / f"{name}.ipynb", 4)
+        text = "".join(o.get("data", {}).get("text/html", "") for c in nb.cells if c.cell_type == "code"
+                       for o in c.outputs)
+        assert "reproduced" in text, name
 
 
 def test_bad_value_fails_naming_it_and_leaves_no_results(tmp_path):
@@ -77,6 +103,6 @@ def test_the_book_builds_offline_with_warnings_as_errors(executed, tmp_path):
                          timeout=600)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     html = book / "_build" / "html"
-    for page in ("intro.html", "chapters/trim_table.html", "chapters/time_validation.html", "reading_the_source.html"):
+    for page in ["intro.html", "reading_the_source.html"] + [f"chapters/{s}.html" for s in runner.available()]:
         assert (html / page).exists(), page
     assert "<img" in (html / "chapters" / "time_validation.html").read_text()

@@ -5,7 +5,7 @@ import importlib
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, TrimError, forces, thesis, trim
+from xr3model import CraftParams, TrimError, claims, forces, thesis, trim
 
 
 def test_root_is_an_equilibrium_of_the_nonlinear_model(params, op):
@@ -20,7 +20,7 @@ def test_root_is_an_equilibrium_of_the_nonlinear_model(params, op):
 
 @pytest.mark.parametrize("key", ["pbbar_lbf_ft2", "draft_in", "theta_deg"])
 def test_trim_against_the_table(op, key):
-    claim, tol = thesis.TRIM_TABLE_LINEAR[key], thesis.TRIM_TOLERANCE[key]
+    claim, tol = thesis.TRIM_TABLE_LINEAR[key], claims.TRIM_TOLERANCE[key]
     ours = {"pbbar_lbf_ft2": op.pbbar_lbf_ft2, "draft_in": op.draft_in, "theta_deg": op.theta_deg}[key]
     assert tol.holds(ours, claim.value), f"{key}: ours {ours:.4f}, thesis {claim.value} ({claim.source}), {tol.describe()}"
 

@@ -19,3 +19,35 @@ def crossing_frequency(time_s, y) -> float:
     NaN with fewer than two crossings."""
     t = zero_crossings(time_s, y)
     return float(np.pi / np.mean(np.diff(t))) if len(t) > 1 else float("nan")
+
+
+def _parabola_vertex(x, y, i):
+    """Vertex of the parabola through (x, y)[i−1 : i+2] (x on a log scale for exponential grids)."""
+    lx = np.log(x[i - 1:i + 2])
+    a, b, _ = np.polyfit(lx, y[i - 1:i + 2], 2)
+    return float(np.exp(-b / (2 * a))) if a != 0 else float(x[i])
+
+
+def local_extrema(x, y, kind: str) -> np.ndarray:
+    """Frequencies of the interior local maxima (``kind="max"``) or minima (``"min"``) of y(x), each
+    refined by a parabola in log x through its three samples.  y is taken as given (e.g. in dB)."""
+    if kind not in ("max", "min"):
+        raise ValueError(f"kind={kind!r}: valid are 'max', 'min'")
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    s = 1.0 if kind == "max" else -1.0
+    i = np.nonzero((s * y[1:-1] > s * y[:-2]) & (s * y[1:-1] >= s * y[2:]))[0] + 1
+    return np.array([_parabola_vertex(x, y, j) for j in i])
+
+
+def peak_frequency(x, y) -> float:
+    """Frequency of the largest value of y(x), refined as in :func:`local_extrema`."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    i = int(np.nanargmax(y))
+    return _parabola_vertex(x, y, i) if 0 < i < len(x) - 1 else float(x[i])
+
+
+def slope_per_octave(x, y_db, x0: float, x1: float) -> float:
+    """Least-squares slope of y_db against log2 x over x0 ≤ x ≤ x1 (dB per octave)."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y_db, dtype=float)
+    sel = (x >= x0) & (x <= x1) & np.isfinite(y)
+    return float(np.polyfit(np.log2(x[sel]), y[sel], 1)[0])

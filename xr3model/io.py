@@ -13,6 +13,7 @@ import os
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import xarray as xr
 
 from .params import CraftParams, describe, field_names
@@ -58,6 +59,21 @@ ATTRS: dict[str, tuple[str, str]] = {
     "err_nl_z2dot_pct": ("C.G. acceleration error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
     "err_nl_draft_pct": ("draft error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
     "err_nl_omega_pct": ("pitch-rate error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
+    # frequency response (ch. V, VI)
+    "heading_deg": ("heading, 0 following, 90 cross, 180 ahead seas", "degree"),
+    "omega_e": ("wave encounter frequency", "rad s-1"),
+    "omega_i": ("incident wave frequency", "rad s-1"),
+    "wavelength_ft": ("incident wavelength", "ft"),
+    "l_over_lambda": ("craft length over wavelength, L/lambda", "1"),
+    "hull_wavenumber": ("along-hull wave number: thesis k, or projected -k cos(heading)", ""),
+    "encounter_branch": ("0 omega_e rising with omega_i, 1 falling, 2 craft overruns the waves", "1"),
+    "heave": ("heave amplitude per unit wave amplitude (complex)", "1"),
+    "heave_rate": ("heave rate per unit wave amplitude (complex)", "s-1"),
+    "heave_acceleration": ("heave acceleration per unit wave amplitude (complex)", "s-2"),
+    "pitch": ("pitch amplitude per unit wave slope (complex)", "1"),
+    "pitch_rate": ("pitch rate per unit wave slope (complex)", "s-1"),
+    "pitch_acceleration": ("pitch acceleration per unit wave slope (complex)", "s-2"),
+    "pbbar": ("plenum gauge pressure per unit wave amplitude (complex)", "lbf ft-3"),
     "err_nl_theta_pct": ("pitch error, linear against non-linear, 2(a-b)/(a+b)", "percent"),
 }
 
@@ -122,14 +138,41 @@ def provenance(ds: xr.Dataset, params: CraftParams, study: str, **study_params) 
     return ds
 
 
+def _split_complex(ds: xr.Dataset) -> xr.Dataset:
+    """Complex variables as ``<name>_real`` and ``<name>_imag`` pairs: netCDF-4's complex type stores
+    creation times in the file, which would break identical bytes for identical inputs."""
+    out = ds.copy()
+    for name in [n for n in ds.data_vars if np.iscomplexobj(ds[n])]:
+        var = out[name]
+        out = out.drop_vars(name)
+        for part, values in (("real", var.real), ("imag", var.imag)):
+            out[f"{name}_{part}"] = values.assign_attrs(var.attrs, complex_part=part, complex_of=name)
+    return out
+
+
+def open_dataset(path: str | os.PathLike) -> xr.Dataset:
+    """Open a study's netCDF file, joining ``<name>_real`` / ``<name>_imag`` pairs back into complex."""
+    ds = xr.open_dataset(path).load()
+    for name in [n for n in ds.data_vars if ds[n].attrs.get("complex_part") == "real"]:
+        base = ds[name].attrs["complex_of"]
+        imag = ds[f"{base}_imag"]
+        attrs = {k: v for k, v in ds[name].attrs.items() if k not in ("complex_part", "complex_of")}
+        joined = ds[name] + 1j * imag
+        joined.attrs = attrs
+        ds[base] = joined
+        ds = ds.drop_vars([name, f"{base}_imag"])
+    return ds
+
+
 def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     """Write ``ds`` to ``path`` atomically: a temporary file in the same folder, renamed when complete,
-    so an interrupted or failed write leaves no partial file."""
+    so an interrupted or failed write leaves no partial file.  Complex variables are stored as real and
+    imaginary parts (read them back with :func:`open_dataset`)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
-        ds.to_netcdf(tmp, engine="netcdf4")
+        _split_complex(ds).to_netcdf(tmp, engine="netcdf4")
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)

@@ -18,7 +18,8 @@ CHAPTERS = BOOK / "chapters"
 RESULTS = ROOT / "results"
 
 #: Studies in book order.
-ORDER = ("trim_table", "time_validation")
+ORDER = ("trim_table", "time_validation", "bode_ahead", "wavelength_nulls", "bode_cross", "bode_following",
+         "pitch_spectra")
 
 
 class StudyError(RuntimeError):

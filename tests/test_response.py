@@ -1,0 +1,95 @@
+"""The batched frequency response (ch. V.A, V.D) against python-control, the thesis's Fig 16 form and the nulls."""
+
+import control
+import numpy as np
+import pytest
+
+from xr3model import CraftParams, linearize, trim, waves
+from xr3model.analysis import local_extrema
+from xr3model.response import db, fig16_system, frequency_response, phase_deg
+
+
+@pytest.fixture(scope="module")
+def ahead():
+    return frequency_response(CraftParams(), omega_e=np.geomspace(1.0, 25.0, 1500), speed_kts=[10.0, 20.0, 30.0],
+                              heading_deg=180.0)
+
+
+def test_against_python_control_for_a_fixed_b(ahead):
+    p = CraftParams(speed_kts=20.0)
+    s = ahead.sel(speed_kts=20.0, heading_deg=180.0)
+    fh, fm = waves.direct_forcing(p, waves.wavenumber(p, s.omega_i.values))
+    h = control.frequency_response(linearize(trim(p)).statespace(), s.omega_e.values).complex
+    ours = {"heave": s.heave.values, "pitch": s.pitch.values * waves.wavenumber(p, s.omega_i.values)}
+    for name, row in (("heave", 0), ("pitch", 2)):
+        theirs = h[row, 0] * fh + h[row, 1] * fm
+        assert np.max(np.abs(ours[name] - theirs) / np.abs(theirs)) < 1e-9, name
+
+
+def test_fig16_form_gives_the_direct_response(ahead):
+    p = CraftParams(speed_kts=10.0)
+    lm = linearize(trim(p))
+    s = ahead.sel(speed_kts=10.0, heading_deg=180.0).isel(omega_e=slice(None, None, 37))
+    for we, wi in zip(s.omega_e.values, s.omega_i.values):
+        hb, pb = waves.wave_integrals(p, waves.wavenumber(p, wi))
+        a10, b10 = fig16_system(lm, we, hb, pb)
+        x = np.linalg.solve(1j * we * np.eye(10) - a10, b10)
+        k = waves.wavenumber(p, wi)
+        assert x[0] == pytest.approx(complex(s.heave.sel(omega_e=we)), rel=1e-9)         # z
+        assert x[3] / k == pytest.approx(complex(s.pitch.sel(omega_e=we)), rel=1e-9)     # theta per slope
+        assert x[9] == pytest.approx(1j * pb / p.iyy_slug_ft2, rel=1e-12)                  # the dummy state is U2
+
+
+def test_rates_and_accelerations_are_j_omega_multiples(ahead):
+    s = ahead.isel(speed_kts=1, heading_deg=0)
+    jw = 1j * s.omega_e
+    assert np.allclose(s.heave_rate, jw * s.heave) and np.allclose(s.pitch_acceleration, jw**2 * s.pitch)
+
+
+def test_heave_dips_sit_on_the_predicted_nulls(ahead):
+    """(V-15): the computed heave has a dip within 3 % of each predicted incident frequency (the pitch
+    coupling moves it a little off the integral's zero)."""
+    p = CraftParams()
+    for v in (10.0, 20.0, 30.0):
+        s = ahead.sel(speed_kts=v, heading_deg=180.0)
+        dips = np.interp(local_extrema(s.omega_e.values, db(s.heave).values, "min"), s.omega_e.values, s.omega_i.values)
+        for wi in waves.heave_nulls(p.length_ft, p.g_ft_s2):
+            if waves.encounter_frequency(p, wi, v, 180.0) < 24.0:
+                assert np.min(np.abs(dips - wi) / wi) < 0.03, (v, wi)
+
+
+def test_pitch_dips_sit_on_the_predicted_nulls(ahead):
+    p = CraftParams()
+    s = ahead.sel(speed_kts=10.0, heading_deg=180.0)
+    dips = np.interp(local_extrema(s.omega_e.values, db(s.pitch).values, "min"), s.omega_e.values, s.omega_i.values)
+    for wi in waves.pitch_nulls(p.length_ft, p.g_ft_s2):
+        if waves.encounter_frequency(p, wi, 10.0, 180.0) < 24.0:
+            assert np.min(np.abs(dips - wi) / wi) < 0.03, wi
+
+
+def test_following_seas_need_omega_i_and_keep_branches():
+    p = CraftParams()
+    with pytest.raises(ValueError, match="heading_deg=0 has following-sea branches: give omega_i"):
+        frequency_response(p, omega_e=[1.0, 2.0], speed_kts=20.0, heading_deg=[180.0, 0.0])
+    ds = frequency_response(p, omega_i=np.geomspace(0.1, 5.0, 300), speed_kts=20.0, heading_deg=0.0)
+    s = ds.isel(speed_kts=0, heading_deg=0)
+    branch, we, wi = s.encounter_branch.values, s.omega_e.values, s.omega_i.values
+    assert set(branch) == {0, 1, 2}
+    assert np.all(we[branch == 2] < 0) and np.all(we[branch < 2] > 0)
+    assert np.all(np.diff(we[branch == 0]) > 0) and np.all(np.diff(we[branch == 1]) < 0)
+    assert np.all(np.isfinite(s.heave)) and np.all(np.isfinite(s.pitch))
+
+
+def test_bad_arguments():
+    p = CraftParams()
+    with pytest.raises(ValueError, match="exactly one of omega_e or omega_i"):
+        frequency_response(p, speed_kts=20.0, heading_deg=180.0)
+    with pytest.raises(ValueError, match="omega_i must be"):
+        frequency_response(p, omega_i=[-1.0, 2.0], speed_kts=20.0, heading_deg=180.0)
+    with pytest.raises(ValueError, match="speed_kts=-5"):
+        frequency_response(p, omega_i=[1.0], speed_kts=[20.0, -5.0], heading_deg=180.0)
+
+
+def test_phase_is_unwrapped(ahead):
+    ph = phase_deg(ahead.pitch.isel(speed_kts=0, heading_deg=0), "omega_e")
+    assert np.max(np.abs(np.diff(ph.values))) < 180

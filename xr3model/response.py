@@ -1,0 +1,139 @@
+"""Frequency response of the linear model to regular waves (ch. V.A, V.D; V-1 … V-4, V-18 … V-20).
+
+:func:`frequency_response` evaluates G(jω_e) = (jω_e I − A)⁻¹ B(ω) (V-20) over every heading, speed
+and frequency at once: one trim and linearisation per speed, then the modal form
+(jω_e I − A)⁻¹ = V (jω_e I − Λ)⁻¹ V⁻¹, so each point costs two 5-vector products instead of a
+5 × 5 solve.  python-control's ``frequency_response`` evaluates a fixed B; here B changes with the
+incident frequency and the heading, which is why this is written by hand (and held against
+``control.frequency_response`` in the tests and the benchmark).  A speed whose eigenvector matrix is
+ill-conditioned (cond > 1e8, near a defective A) falls back to batched ``numpy.linalg.solve``.
+
+Complex amplitudes use f(t) = Im(f̂ e^{jω_e t}) (a wave-forcing sine has amplitude 1, a cosine j).
+Heave and P̄_b are per unit wave amplitude A, pitch per unit wave slope k A, as the thesis plots them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from . import waves
+from .linear import OUTPUTS, linearize
+from .params import CraftParams
+from .trim import trim
+
+#: Complex response variables of :func:`frequency_response`.
+RESPONSES = ("heave", "heave_rate", "heave_acceleration", "pitch", "pitch_rate", "pitch_acceleration", "pbbar")
+_ROWS = [OUTPUTS.index(n) for n in ("z", "theta", "pbbar")]
+
+
+def _models(p: CraftParams, speeds):
+    """Per speed: eigenvalues Λ, output map C V, and V⁻¹ B for the heave force and pitch moment."""
+    lam, cv, vinv_b, models = [], [], [], []
+    for s in speeds:
+        lm = linearize(trim(p.replace(speed_kts=float(s))))
+        ev, vec = np.linalg.eig(lm.a)
+        models.append(lm)
+        if np.linalg.cond(vec) > 1e8:
+            lam.append(np.full(5, np.nan + 0j)); cv.append(None); vinv_b.append(None)
+            continue
+        lam.append(ev)
+        cv.append(lm.c[_ROWS] @ vec)
+        vinv_b.append(np.linalg.solve(vec, lm.b))
+    return lam, cv, vinv_b, models
+
+
+def _outputs(omega_e, fh, fm, lam, cv, vinv_b, lm):
+    """z, θ, P̄_b amplitudes for one speed, arrays (..., F) in, (..., F, 3) out."""
+    if cv is None:                                    # defective eigenbasis: solve directly
+        b = np.einsum("...,k->...k", fh, lm.b[:, 0]) + np.einsum("...,k->...k", fm, lm.b[:, 1])
+        m = 1j * omega_e[..., None, None] * np.eye(5) - lm.a
+        return np.einsum("ok,...k->...o", lm.c[_ROWS], np.linalg.solve(m, b[..., None])[..., 0])
+    q = (fh[..., None] * vinv_b[:, 0] + fm[..., None] * vinv_b[:, 1]) / (1j * omega_e[..., None] - lam)
+    return np.einsum("ok,...k->...o", cv, q)
+
+
+def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts, heading_deg,
+                       hull_wavenumber: str = "thesis") -> xr.Dataset:
+    """Wave response over dims (heading_deg, speed_kts, omega_e | omega_i).
+
+    Give exactly one of ``omega_e`` (accepted only where the encounter map is one-to-one, cos β ≤ 0)
+    or ``omega_i`` (any heading; in following seas ω_e is computed and may be negative).  Coordinates:
+    both frequencies, wavelength, L/λ and, for ``omega_i``, the encounter branch.
+    """
+    waves.check_hull_wavenumber(hull_wavenumber)
+    if (omega_e is None) == (omega_i is None):
+        raise ValueError("give exactly one of omega_e or omega_i")
+    heading = np.atleast_1d(np.asarray(heading_deg, dtype=float))
+    speed = np.atleast_1d(np.asarray(speed_kts, dtype=float))
+    for s in speed:
+        p.replace(speed_kts=float(s))                 # validates each speed
+    given_name, given = ("omega_e", omega_e) if omega_e is not None else ("omega_i", omega_i)
+    given = np.atleast_1d(np.asarray(given, dtype=float))
+    if given.ndim != 1 or not np.all(np.isfinite(given)) or np.any(given <= 0):
+        raise ValueError(f"{given_name} must be a 1-D array of finite frequencies > 0 rad/s")
+    h, s, f = np.meshgrid(heading, speed, given, indexing="ij")
+    if omega_e is not None:
+        if np.any(waves.cos_heading(heading) > 0):
+            bad = heading[waves.cos_heading(heading) > 0][0]
+            raise ValueError(f"omega_e is one-to-one only where cos(heading) <= 0 (90 to 270 deg); "
+                             f"heading_deg={bad:g} has following-sea branches: give omega_i instead")
+        wi, we = waves.incident_frequencies(p, f, s, h)[..., 0], f
+    else:
+        wi, we = f, waves.encounter_frequency(p, f, s, h)
+    k = waves.wavenumber(p, wi)
+    fh, fm = waves.direct_forcing(p, waves.hull_wavenumber_of(p, wi, h, hull_wavenumber))
+    y = np.empty(wi.shape + (3,), dtype=complex)
+    for j, parts in enumerate(zip(*_models(p, speed))):
+        y[:, j] = _outputs(we[:, j], fh[:, j], fm[:, j], *parts)
+    z, theta, pbbar = y[..., 0], y[..., 1], y[..., 2]
+    jw = 1j * we
+    data = dict(heave=z, heave_rate=jw * z, heave_acceleration=jw**2 * z,
+                pitch=theta / k, pitch_rate=jw * theta / k, pitch_acceleration=jw**2 * theta / k, pbbar=pbbar)
+    dims = ("heading_deg", "speed_kts", given_name)
+    lam = waves.wavelength(p, wi)
+    coords = {"heading_deg": heading, "speed_kts": speed, given_name: given,
+              "omega_e" if omega_i is not None else "omega_i": (dims, we if omega_i is not None else wi),
+              "wavelength_ft": (dims, lam), "l_over_lambda": (dims, p.length_ft / lam)}
+    if omega_i is not None:
+        coords["encounter_branch"] = (dims, encounter_branch(p, wi, s, h))
+    return xr.Dataset({k_: (dims, v) for k_, v in data.items()}, coords=coords)
+
+
+def encounter_branch(p: CraftParams, omega_i, speed_kts, heading_deg):
+    """0 where ω_e rises with ω_i, 1 where it falls but stays positive (G/2Vc < ω_i < G/Vc), 2 where
+    the craft overruns the waves (ω_i > G/Vc, ω_e < 0); always 0 when cos β ≤ 0."""
+    peak, _, zero = waves.following_extremes(p, speed_kts, heading_deg)
+    following = waves.cos_heading(heading_deg) > 0
+    branch = np.where(omega_i > peak, 1, 0) + np.where(omega_i > zero, 1, 0)
+    return np.where(following, branch, 0).astype(np.int8)
+
+
+def db(x):
+    """Gain in decibels as the thesis defines it, G = 10 log10 |H| (V-3), H per unit wave height or slope."""
+    return 10 * np.log10(np.abs(x))
+
+
+def phase_deg(x, dim: str):
+    """Phase angle (V-4) in degrees, unwrapped along ``dim``."""
+    return xr.apply_ufunc(lambda a: np.degrees(np.unwrap(np.angle(a), axis=-1)), x,
+                          input_core_dims=[[dim]], output_core_dims=[[dim]])
+
+
+def fig16_system(lm, omega_e: float, hbuoyw: float, pbuoyw: float):
+    """The thesis's wave-forced system (Fig 16, V-17): the 9-state A of Fig 4 with a 10th dummy state
+    x10 = (PBUOYW/I_yy) cos(ω_e t), driven by the single input sin(ω_e t).
+
+    B = (0, HBUOYW/M, 0, 0, X_cg HBUOYW/I_yy, 0, 0, 0, 0, −ω_e PBUOYW/I_yy); x10 feeds ω̇ (A[4, 9] = 1).
+    Returns (A10, B10) for one frequency; its response G = (jω_e I − A10)⁻¹ B10 (V-18) must equal the
+    direct complex-amplitude form of :func:`frequency_response`.
+    """
+    p = lm.op.params
+    a10 = np.zeros((10, 10))
+    a10[:9, :9] = lm.a_thesis
+    a10[4, 9] = 1.0
+    b10 = np.zeros(10)
+    b10[1] = hbuoyw / p.mass_slug
+    b10[4] = p.xcg_ft * hbuoyw / p.iyy_slug_ft2
+    b10[9] = -omega_e * pbuoyw / p.iyy_slug_ft2
+    return a10, b10
