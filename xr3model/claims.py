@@ -43,7 +43,7 @@ class Check:
     claim: thesis.Claim
     study: str
     ours: Callable[[xr.Dataset], float] | None     # None: the thesis's number needs data we do not have
-    tolerance: Tolerance | None
+    tolerance: Tolerance | None                     # None: a Loads and Motions number, set beside ours
     note: str = ""
 
 
@@ -138,13 +138,17 @@ CHECKS: list[Check] = [
           ("pitch_real", "pitch", "real", Tolerance(abs=0.1, reason="'near 0', 'very lightly-damped'"),
            "ours is positive: the linear pitch mode is slightly unstable (zeta -0.011)"),
           ("pitch_imag", "pitch", "imag", Tolerance(rel=0.25, reason="'near 4j', before I_yy and C_la were tuned"), ""))],
-    Check("modes.no_planing", thesis.PITCH_FREQUENCY["linear_without_planing"], "trim_table",
-          lambda ds: float(ds.omega_n_rad_s.sel(mode="pitch", speed_kts=0.0, weight_lbf=6500.0)),
+    # the parametric eigenvalues (listing 3): pitch frequency against speed
+    *[Check(f"locus.{k}", thesis.PITCH_FREQUENCY[k], "root_locus",
+            (lambda ds, v=v: float(ds.omega_n_rad_s.sel(mode="pitch", speed_kts=v, xcp_ft=0.4, fin_area_ft2=0.0,
+                                                       cla=1.5))), None,
+            "Loads and Motions, a six-degree-of-freedom model with its own damping; ours is the linear model at that speed")
+      for k, v in (("lm_10kts", 10.0), ("lm_20kts", 20.0), ("lm_step_10kts", 10.0))],
+    Check("locus.no_planing", thesis.PITCH_FREQUENCY["linear_without_planing"], "root_locus",
+          lambda ds: float(ds.omega_n_rad_s.sel(mode="pitch", speed_kts=20.0, xcp_ft=0.4, fin_area_ft2=0.0, cla=0.0)),
           Tolerance(rel=0.1, reason="an earlier model version, quoted to 2 digits"),
-          "ours at 0 kts (no planing); the thesis's 3.3 came from a model before planing was added, whose trim "
-          "and sidewall model the text does not give"),
-    Check("lm.pitch_10kts", thesis.PITCH_FREQUENCY["lm_10kts"], "trim_table", None, None, "Loads and Motions result"),
-    Check("lm.pitch_20kts", thesis.PITCH_FREQUENCY["lm_20kts"], "trim_table", None, None, "Loads and Motions result"),
+          "ours without planing (C_la = 0) is the same at every speed, as the thesis says (the chapter shows the "
+          "line), but 2.82 rad/s, not 3.3"),
     # ch. IV.C
     Check("step.pitch_rate_frequency", thesis.PITCH_FREQUENCY["step_linear"], "time_validation",
           lambda ds: crossing_frequency(ds.time_s, ds.omega_deg_s.sel(model="linear")), TRIM_TOLERANCE["omega_p_rad_s"],
@@ -263,6 +267,8 @@ def table(ds: xr.Dataset, study: str) -> pd.DataFrame:
             status = "not reproducible"
         elif not np.isfinite(ours):
             status = "not found"
+        elif c.tolerance is None:
+            status = "beside"                         # another model's number, set beside ours
         else:
             status = "reproduced" if c.tolerance.holds(ours, c.claim.value) else "differs"
         rows.append(dict(key=c.key, source=c.claim.source, quote=c.claim.quote, thesis=c.claim.value, ours=ours,

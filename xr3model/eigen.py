@@ -1,7 +1,8 @@
 """Trim and modes over parameters: the thesis's "parametric eigenvalue" idea (third listing).
 
 :func:`sweep` re-trims and re-linearises at every point of a grid over any ``CraftParams`` fields;
-:func:`operating_table` sets our trim beside the TABLE OF OPERATING PARAMETERS.
+:func:`track` follows the eigenvalues along one swept parameter by continuity and names the
+branches; :func:`operating_table` sets our trim beside the TABLE OF OPERATING PARAMETERS.
 """
 
 from __future__ import annotations
@@ -10,9 +11,10 @@ import itertools
 
 import numpy as np
 import xarray as xr
+from scipy.optimize import linear_sum_assignment
 
 from . import thesis
-from .linear import linearize
+from .linear import linearize, name_modes
 from .params import CraftParams
 from .trim import TrimError, trim
 
@@ -80,3 +82,79 @@ def operating_table(p: CraftParams) -> xr.Dataset:
     keys = ("pbbar_lbf_ft2", "omega_p_rad_s", "draft_in", "theta_deg", "residual_force_lbf", "residual_moment_ft_lbf")
     return xr.Dataset({k: ("source", [table[s].get(k, np.nan) for s in sources]) for k in keys},
                       coords={"source": sources})
+
+
+def follow(ev: np.ndarray) -> np.ndarray:
+    """Reorder each row of ``ev`` (steps of a sweep × eigenvalues) so that every column is a continuous
+    branch: each step is matched to the previous one, linearly extrapolated, by the assignment of least
+    total distance (scipy's Hungarian solver).  Sort order would swap branches where they cross."""
+    out = np.array(ev, dtype=complex)
+    for i in range(1, len(out)):
+        if not np.all(np.isfinite(out[i])):
+            continue
+        prev = [j for j in range(i) if np.all(np.isfinite(out[j]))][-2:]
+        if not prev:
+            continue
+        guess = out[prev[-1]] if len(prev) == 1 else 2 * out[prev[-1]] - out[prev[-2]]
+        _, cols = linear_sum_assignment(np.abs(guess[:, None] - out[i][None, :]))
+        out[i] = out[i][cols]
+    return out
+
+
+def _second_order(la, lb):
+    """ω_n = √(λa λb) and ζ = −(λa + λb)/(2 ω_n) of a pair of roots (conjugate or both real);
+    NaN for a saddle (λa λb < 0: a static divergence)."""
+    prod, total = (la * lb).real, (la + lb).real
+    with np.errstate(invalid="ignore", divide="ignore"):
+        wn = np.where(prod > 0, np.sqrt(np.abs(prod)), np.nan)
+        return wn, -total / (2 * wn)
+
+
+def track(ds: xr.Dataset, dim: str) -> xr.Dataset:
+    """Follow the eigenvalues of a :func:`sweep` along ``dim`` by continuity and name the branches
+    from the first point of ``dim`` (:func:`~xr3model.linear.name_modes`).  Replaces the per-point
+    ``omega_n_rad_s``, ``zeta`` and ``mode_eigenvalue_*`` by the tracked ones, adds ``branch_real``,
+    ``branch_imag`` (branch order = continuity), ``branch_mode`` and each mode's ``growth_rate_s``
+    (its largest real part: > 0 is unstable)."""
+    ev = (ds.eigenvalue_real + 1j * ds.eigenvalue_imag).transpose(..., dim, "eig")
+    other = [d for d in ev.dims if d not in (dim, "eig")]
+    values = ev.values
+    tracked = np.empty_like(values)
+    names = np.empty(values.shape[:-2] + (5,), dtype=object)
+    wn = np.full(values.shape[:-2] + (values.shape[-2], len(MODES)), np.nan)
+    zeta, growth = wn.copy(), wn.copy()
+    lam_re, lam_im = wn.copy(), wn.copy()
+    for index in np.ndindex(*values.shape[:-2]):
+        branches = follow(values[index])
+        tracked[index] = branches
+        ok = [i for i in range(len(branches)) if np.all(np.isfinite(branches[i]))]
+        if not ok:
+            continue
+        first = branches[ok[0]]
+        for mode in name_modes(first):
+            members = [int(np.argmin(np.abs(first - l))) for l in mode.eigenvalues]
+            if mode.eigenvalue.imag > 0:                      # a conjugate pair: the partner branch
+                members.append(int(np.argmin(np.abs(first - np.conj(mode.eigenvalue)))))
+            for b in members:
+                names[index + (b,)] = mode.name
+            if mode.name not in MODES:
+                continue
+            m = MODES.index(mode.name)
+            lam = branches[:, members]
+            growth[index + (slice(None), m)] = lam.real.max(axis=1)
+            upper = lam[np.arange(len(lam)), np.argmax(lam.imag, axis=1)]
+            lam_re[index + (slice(None), m)], lam_im[index + (slice(None), m)] = upper.real, upper.imag
+            if len(members) == 2:
+                wn[index + (slice(None), m)], zeta[index + (slice(None), m)] = _second_order(lam[:, 0], lam[:, 1])
+            else:
+                wn[index + (slice(None), m)] = np.abs(lam[:, 0])
+                zeta[index + (slice(None), m)] = -np.sign(lam[:, 0].real)
+    dims = tuple(other) + (dim,)
+    out = ds.drop_vars([v for v in ("omega_n_rad_s", "zeta", "mode_eigenvalue_real", "mode_eigenvalue_imag") if v in ds])
+    out["branch_real"] = (dims + ("branch",), tracked.real)
+    out["branch_imag"] = (dims + ("branch",), tracked.imag)
+    out["branch_mode"] = (tuple(other) + ("branch",), np.where(names == None, "", names).astype(str))  # noqa: E711
+    for name, arr in (("omega_n_rad_s", wn), ("zeta", zeta), ("mode_eigenvalue_real", lam_re),
+                      ("mode_eigenvalue_imag", lam_im), ("growth_rate_s", growth)):
+        out[name] = (dims + ("mode",), arr)
+    return out.assign_coords(branch=np.arange(5))

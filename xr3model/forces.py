@@ -64,6 +64,7 @@ class Loads:
     h_damp1: np.ndarray
     h_damp2: np.ndarray
     h_plan: np.ndarray
+    h_fin: np.ndarray
     p_pres: np.ndarray
     p_buoy1: np.ndarray
     p_buoy2: np.ndarray
@@ -72,6 +73,7 @@ class Loads:
     p_damp1: np.ndarray
     p_damp2: np.ndarray
     p_plan: np.ndarray
+    p_fin: np.ndarray
 
     @property
     def heave(self):
@@ -84,12 +86,21 @@ class Loads:
         return sum(getattr(self, f.name) for f in fields(self) if f.name.startswith("p_"))
 
 
-def loads(p: CraftParams, draft_ft, theta_rad, pbbar_lbf_ft2, zdot_ft_s=0.0, omega_rad_s=0.0) -> Loads:
-    """Hull forces and moments at a draft, pitch, plenum pressure and motion (II-14 … II-40)."""
+def fin_arm(p: CraftParams) -> float:
+    """Distance of the control fin aft of the C.G., L/2 − fin_from_stern + X_cg (listing 3)."""
+    return p.length_ft / 2 - p.fin_from_stern_ft + p.xcg_ft
+
+
+def loads(p: CraftParams, draft_ft, theta_rad, pbbar_lbf_ft2, zdot_ft_s=0.0, omega_rad_s=0.0,
+          wave_bow_ft=0.0, wave_stern_ft=0.0) -> Loads:
+    """Hull forces and moments at a draft, pitch, plenum pressure and motion (II-14 … II-40, and the
+    control fin of the third listing).  ``wave_bow_ft``, ``wave_stern_ft``: the wave surface at the bow
+    and stern seals, raising their contact (see ``contact.py``)."""
     fwd, aft = arms(p)
     rho_g = p.rho_slug_ft3 * p.g_ft_s2
-    # immersions cannot be negative: a hull section clear of the water carries nothing
-    ld1, ld2 = (np.maximum(d, 0.0) for d in end_drafts(p, draft_ft, theta_rad))
+    # immersions cannot be negative: a hull section or seal clear of the water carries nothing
+    bow, stern = end_drafts(p, draft_ft, theta_rad)
+    ld1, ld2 = np.maximum(bow + wave_bow_ft, 0.0), np.maximum(stern + wave_stern_ft, 0.0)
     lbar1, lbar2 = (np.maximum(d, 0.0) for d in mean_drafts(p, draft_ft, theta_rad))
     ws1, ws2 = sidewall_widths(p, draft_ft, theta_rad)
 
@@ -119,8 +130,14 @@ def loads(p: CraftParams, draft_ft, theta_rad, pbbar_lbf_ft2, zdot_ft_s=0.0, ome
     h_plan = -(p.cla / 2) * p.rho_slug_ft3 * p.speed_ft_s**2 * (ws1 + ws2) * p.length_ft * theta_rad  # (II-30, 31)
     p_plan = p.planing_arm_ft * h_plan                                   # (II-40)
 
-    return Loads(h_pres, h_buoy1, h_buoy2, h_seal1, h_seal2, h_damp1, h_damp2, h_plan,
-                 p_pres, p_buoy1, p_buoy2, p_seal1, p_seal2, p_damp1, p_damp2, p_plan)
+    # control fin (listing 3): lift on the angle of attack θ + (ż + arm ω)/V of the flow at the fin
+    v = p.speed_ft_s
+    h_fin = -(p.fin_lift_slope / 2) * p.rho_slug_ft3 * p.fin_area_ft2 * (
+        v**2 * theta_rad + v * (zdot_ft_s + fin_arm(p) * omega_rad_s))
+    p_fin = fin_arm(p) * h_fin
+
+    return Loads(h_pres, h_buoy1, h_buoy2, h_seal1, h_seal2, h_damp1, h_damp2, h_plan, h_fin,
+                 p_pres, p_buoy1, p_buoy2, p_seal1, p_seal2, p_damp1, p_damp2, p_plan, p_fin)
 
 
 def pressure(p: CraftParams, x):

@@ -48,6 +48,9 @@ class Coefficients:
     dhsz2: float    # (III-29)
     dhsth2: float   # (III-30)
     dhplth: float   # (III-31)
+    dhfth: float    # listing 3 DHFTH: fin force per θ
+    dhfzd: float    # listing 3: fin force per ż
+    dhfom: float    # listing 3 DHPF: fin force per ω
     dppz: float     # (III-37) ft lbf ft-1
     dppth: float    # (III-38)
     dppmb: float    # (III-39)
@@ -59,12 +62,19 @@ class Coefficients:
     dpsz2: float    # (III-49)
     dpsth2: float   # (III-50)
     dpplth: float   # (III-51)
+    dpfth: float    # fin moment per θ
+    dpfzd: float    # fin moment per ż
+    dpfom: float    # fin moment per ω
     dzz: float      # (III-33) s-2
     dzth: float     # (III-34) ft s-2 rad-1
     dzmb: float     # (III-35) ft s-2 slug-1
     dpz: float      # (III-53) rad s-2 ft-1
     dpth: float     # (III-54) s-2
     dpmb: float     # (III-55) rad s-2 slug-1
+    dzzd: float     # fin: z̈ per ż, s-1
+    dzom: float     # fin: z̈ per ω, ft s-1 rad-1
+    dpzd: float     # fin: α per ż, rad s-1 ft-1
+    dpom: float     # fin: α per ω, s-1
     dmbz: float     # (III-13) slug s-1 ft-1
     dmbth: float    # (III-14) slug s-1 rad-1
     dmbmb: float    # (III-15) s-1
@@ -118,6 +128,10 @@ def coefficients(op: OperatingPoint, params: CraftParams | None = None) -> Coeff
     dpsz2 = arm2 * dhsz2 + hseal2 * k / 2
     dpsth2 = arm2 * dhsth2 + hseal2 * k * aft / 2
     dpplth = p.planing_arm_ft * dhplth
+    q_fin = (p.fin_lift_slope / 2) * p.rho_slug_ft3 * p.fin_area_ft2
+    arm_fin = forces.fin_arm(p)
+    dhfth, dhfzd, dhfom = -q_fin * p.speed_ft_s**2, -q_fin * p.speed_ft_s, -q_fin * p.speed_ft_s * arm_fin
+    dpfth, dpfzd, dpfom = arm_fin * dhfth, arm_fin * dhfzd, arm_fin * dhfom
 
     m, iyy = p.mass_slug, p.iyy_slug_ft2
     leak = -(p.n_fans * p.rhoa_slug_ft3 + p.cn * p.al_ft2 / np.sqrt(2 * pbbar / p.rhoa_slug_ft3))
@@ -126,12 +140,14 @@ def coefficients(op: OperatingPoint, params: CraftParams | None = None) -> Coeff
         dhsz1=dhsz1, dhsth1=dhsth1, dhsmb=dhsmb, dhsz2=dhsz2, dhsth2=dhsth2, dhplth=dhplth,
         dppz=dppz, dppth=dppth, dppmb=dppmb, dpbyz=dpbyz, dpbyth=dpbyth, dpsz1=dpsz1, dpsth1=dpsth1,
         dpsmb=dpsmb, dpsz2=dpsz2, dpsth2=dpsth2, dpplth=dpplth,
+        dhfth=dhfth, dhfzd=dhfzd, dhfom=dhfom, dpfth=dpfth, dpfzd=dpfzd, dpfom=dpfom,
         dzz=(dhpz + dhbz + dhsz1 + dhsz2) / m,
-        dzth=(dhpth + dhbth + dhsth1 + dhsth2 + dhplth) / m,
+        dzth=(dhpth + dhbth + dhsth1 + dhsth2 + dhplth + dhfth) / m,
         dzmb=(dhpmb + dhsmb) / m,
         dpz=(dppz + dpbyz + dpsz1 + dpsz2) / iyy,
-        dpth=(dppth + dpbyth + dpsth1 + dpsth2 + dpplth) / iyy,
+        dpth=(dppth + dpbyth + dpsth1 + dpsth2 + dpplth + dpfth) / iyy,
         dpmb=(dppmb + dpsmb) / iyy,
+        dzzd=dhfzd / m, dzom=dhfom / m, dpzd=dpfzd / iyy, dpom=dpfom / iyy,
         dmbz=leak * dpbz, dmbth=leak * dpbth, dmbmb=leak * dpbmb,
     )
 
@@ -215,10 +231,12 @@ def linearize(op: OperatingPoint, params: CraftParams | None = None) -> LinearMo
     for row, (cz, cth, cmb) in {2: (d.dzz, d.dzth, d.dzmb), 5: (d.dpz, d.dpth, d.dpmb),
                                 6: (d.dpbz, d.dpbth, d.dpbmb), 8: (d.dmbz, d.dmbth, d.dmbmb)}.items():
         a9[row, [1, 4, 8]] = cz, cth, cmb        # driven by ż, ω and Ṁ_b (III-8, III-16, III-36, III-56)
+    a9[2, [2, 5]] = d.dzzd, d.dzom               # the fin's rate terms, driven by z̈ and α
+    a9[5, [2, 5]] = d.dpzd, d.dpom
     a5 = np.array([[0, 1, 0, 0, 0],
-                   [d.dzz, 0, d.dzth, 0, d.dzmb],
+                   [d.dzz, d.dzzd, d.dzth, d.dzom, d.dzmb],
                    [0, 0, 0, 1, 0],
-                   [d.dpz, 0, d.dpth, 0, d.dpmb],
+                   [d.dpz, d.dpzd, d.dpth, d.dpom, d.dpmb],
                    [d.dmbz, 0, d.dmbth, 0, d.dmbmb]])
     b5 = np.zeros((5, 2))
     b5[1, 0], b5[3, 1] = 1 / p.mass_slug, 1 / p.iyy_slug_ft2

@@ -65,6 +65,13 @@ class CraftParams:
     seal_contact_factor: float = _p(2.0, "1", 0.0, 5.0,
                                     "seal contact length per unit seal draft, X_seal / L_d1 (II-20, II-22)",
                                     "listings XSEAL1=2.0*(...) (the text prints 1.65)")
+    # --- control fin of the third listing (off by default) -----------------------------------------
+    fin_area_ft2: float = _p(0.0, "ft2", 0.0, 50.0, "control-fin area S (0: no fin)",
+                             "listing 3 CONTROL FIN PARAMETERS S=5.0; listings 1-2 have no fin")
+    fin_lift_slope: float = _p(6.28, "rad-1", 0.0, 10.0, "control-fin lift-curve slope C_LF",
+                               "listing 3 CLF=6.28 (2 pi, thin-airfoil)")
+    fin_from_stern_ft: float = _p(1.0, "ft", 0.0, 100.0, "fin position ahead of the stern (arm L/2 - this + Xcg)",
+                                  "listing 3 PFIN=(L/2-1.0+XCG)*HFIN")
     # --- fixed craft geometry (CONSTANT cards) ---------------------------------------------------
     length_ft: float = _p(20.0, "ft", 1.0, 100.0, "craft waterline length L", "listings L=20.0",
                           lo_open=True)

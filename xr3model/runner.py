@@ -19,7 +19,7 @@ RESULTS = ROOT / "results"
 
 #: Studies in book order.
 ORDER = ("trim_table", "time_validation", "bode_ahead", "wavelength_nulls", "bode_cross", "bode_following",
-         "pitch_spectra")
+         "pitch_spectra", "root_locus", "describing_function")
 
 
 class StudyError(RuntimeError):
