@@ -51,3 +51,32 @@ def slope_per_octave(x, y_db, x0: float, x1: float) -> float:
     x, y = np.asarray(x, dtype=float), np.asarray(y_db, dtype=float)
     sel = (x >= x0) & (x <= x1) & np.isfinite(y)
     return float(np.polyfit(np.log2(x[sel]), y[sel], 1)[0])
+
+
+def harmonics(time_s, y, omega: float, orders=(0.5, 1.0, 2.0, 3.0)):
+    """Least-squares fit y ≈ c + Σ Im(Y_n e^{j n ω t}) over the given orders n (a sub-harmonic is
+    n = 1/2); returns (mean c, {n: complex Y_n}, rms of the residual)."""
+    t, y = np.asarray(time_s, dtype=float), np.asarray(y, dtype=float)
+    cols = [np.ones_like(t)]
+    for n in orders:
+        cols += [np.sin(n * omega * t), np.cos(n * omega * t)]
+    coef, *_ = np.linalg.lstsq(np.column_stack(cols), y, rcond=None)
+    amps = {n: complex(coef[1 + 2 * i], coef[2 + 2 * i]) for i, n in enumerate(orders)}
+    resid = y - np.column_stack(cols) @ coef
+    return float(coef[0]), amps, float(np.sqrt(np.mean(resid**2)))
+
+
+def dominant_frequency(time_s, y) -> float:
+    """Angular frequency of the highest spectral line of y(t) (mean removed, Hann window, 8× zero
+    padding, the peak refined by a parabola through the log-magnitudes)."""
+    t, y = np.asarray(time_s, dtype=float), np.asarray(y, dtype=float)
+    dt = float(np.mean(np.diff(t)))
+    w = np.hanning(len(y))
+    n = 8 * len(y)
+    spec = np.abs(np.fft.rfft((y - y.mean()) * w, n))
+    freq = 2 * np.pi * np.fft.rfftfreq(n, dt)
+    i = int(np.argmax(spec[1:])) + 1
+    if 0 < i < len(spec) - 1:
+        a, b, c = np.log(spec[i - 1:i + 2] + 1e-300)
+        i = i + 0.5 * (a - c) / (a - 2 * b + c)
+    return float(np.interp(i, np.arange(len(freq)), freq))

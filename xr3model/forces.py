@@ -14,7 +14,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from . import plenum
+from . import contact, plenum
 from .params import CraftParams
 
 #: Names of the minimal state vector, in order.
@@ -146,16 +146,21 @@ def pressure(p: CraftParams, x):
     return plenum.gauge_pressure(p, mb, plenum.plenum_volume(p, z + p.zs_ft, theta))
 
 
-def derivative(p: CraftParams, x, force_lbf=0.0, moment_ft_lbf=0.0):
+def derivative(p: CraftParams, x, force_lbf=0.0, moment_ft_lbf=0.0, sea=None, t_s: float = 0.0):
     """State derivative ẋ = f(x) of the non-linear model (II-12, II-13, II-32).
 
     ``force_lbf`` (positive down) and ``moment_ft_lbf`` (positive bow up) are external loads about
-    the C.G.: a weight change, wave forcing.  The residual moment M_f0 is included, as in the
-    listings' trim (RES2).
+    the C.G., such as a weight change.  ``sea`` (a ``contact.RegularWave``; None for calm water) adds
+    the wave at time ``t_s``: buoyancy and seal contact from the local surface.  Air leaks through any
+    gap where the bow seal or a keel is clear of the surface, in calm water too.  The residual moment
+    M_f0 is included, as in the listings' trim (RES2).
     """
     z, zdot, theta, omega, _ = x
     pbbar = pressure(p, x)
-    f = loads(p, z + p.zs_ft, theta, pbbar, zdot, omega)
-    z2dot = (f.heave + p.weight_lbf + force_lbf) / p.mass_slug
-    alfa = (f.pitch + p.mf0_ft_lbf + moment_ft_lbf) / p.iyy_slug_ft2
-    return np.array([zdot, z2dot, omega, alfa, plenum.mass_flow(p, pbbar)])
+    draft = z + p.zs_ft
+    extra_force, extra_moment, gap, eta_bow, eta_stern = contact.wave_terms(p, draft, theta, sea, t_s)
+    f = loads(p, draft, theta, pbbar, zdot, omega, eta_bow, eta_stern)
+    leak = contact.gap_leak(p, gap, pbbar)
+    z2dot = (f.heave + p.weight_lbf + force_lbf + extra_force) / p.mass_slug
+    alfa = (f.pitch + p.mf0_ft_lbf + moment_ft_lbf + extra_moment) / p.iyy_slug_ft2
+    return np.array([zdot, z2dot, omega, alfa, plenum.mass_flow(p, pbbar) - leak])

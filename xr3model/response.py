@@ -54,12 +54,14 @@ def _outputs(omega_e, fh, fm, lam, cv, vinv_b, lm):
 
 
 def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts, heading_deg,
-                       hull_wavenumber: str = "thesis") -> xr.Dataset:
+                       hull_wavenumber: str = "thesis", seal_forcing: bool = False) -> xr.Dataset:
     """Wave response over dims (heading_deg, speed_kts, omega_e | omega_i).
 
     Give exactly one of ``omega_e`` (accepted only where the encounter map is one-to-one, cos β ≤ 0)
     or ``omega_i`` (any heading; in following seas ω_e is computed and may be negative).  Coordinates:
-    both frequencies, wavelength, L/λ and, for ``omega_i``, the encounter branch.
+    both frequencies, wavelength, L/λ and, for ``omega_i``, the encounter branch.  ``seal_forcing``
+    adds the wave's action on the seal contact (``waves.seal_forcing``), which the thesis's B omits
+    and the non-linear model in waves has.
     """
     waves.check_hull_wavenumber(hull_wavenumber)
     if (omega_e is None) == (omega_i is None):
@@ -82,10 +84,12 @@ def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts,
     else:
         wi, we = f, waves.encounter_frequency(p, f, s, h)
     k = waves.wavenumber(p, wi)
-    fh, fm = waves.direct_forcing(p, waves.hull_wavenumber_of(p, wi, h, hull_wavenumber))
+    kx = waves.hull_wavenumber_of(p, wi, h, hull_wavenumber)
+    fh, fm = waves.direct_forcing(p, kx)
     y = np.empty(wi.shape + (3,), dtype=complex)
     for j, parts in enumerate(zip(*_models(p, speed))):
-        y[:, j] = _outputs(we[:, j], fh[:, j], fm[:, j], *parts)
+        sh, sm = waves.seal_forcing(parts[-1].op.params, parts[-1].op, kx[:, j]) if seal_forcing else (0.0, 0.0)
+        y[:, j] = _outputs(we[:, j], fh[:, j] + sh, fm[:, j] + sm, *parts)
     z, theta, pbbar = y[..., 0], y[..., 1], y[..., 2]
     jw = 1j * we
     data = dict(heave=z, heave_rate=jw * z, heave_acceleration=jw**2 * z,

@@ -16,8 +16,8 @@ import numpy as np
 import xarray as xr
 from scipy.integrate import solve_ivp
 
-from . import forces, thesis
-from .linear import LinearModel, linearize
+from . import forces, plenum, thesis
+from .linear import LinearModel, linearize, numerical_jacobian
 from .params import CraftParams
 from .trim import OperatingPoint, trim
 
@@ -99,3 +99,71 @@ def step_dataset(run: StepRun) -> xr.Dataset:
     for short, name in zip(("pbbar", "z2dot", "draft", "omega", "theta"), SERIES):
         ds[f"err_nl_{short}_pct"] = relative_error_pct(lin[name], non[name])
     return ds
+
+
+@dataclass(frozen=True)
+class WaveRun:
+    """A run of the non-linear model in a regular sea, and the window of whole periods to analyse."""
+
+    op: OperatingPoint
+    omega_e: float
+    time_s: np.ndarray
+    state: np.ndarray            # (5, time) on forces.STATE
+    pbbar_lbf_ft2: np.ndarray
+    gap_area_ft2: np.ndarray
+    window: np.ndarray           # bool over time: the last analysis_periods whole encounter periods
+    status: str                  # "ok", or why the run stopped early (the plenum met the water)
+
+
+def forced_state(lm: LinearModel, sea, a: np.ndarray | None = None) -> np.ndarray:
+    """Complex state amplitudes (z, ż, θ, ω, M_b) of the periodic response to ``sea`` of the linear
+    model (or of state matrix ``a``, e.g. the exact Jacobian), with the seal contact forcing the
+    non-linear model has (``waves.seal_forcing``)."""
+    from . import waves
+    p, we, kx = lm.op.params, sea.omega_e(lm.op.params), sea.kx(lm.op.params)
+    fh, fm = waves.direct_forcing(p, kx)
+    sh, sm = waves.seal_forcing(p, lm.op, kx)
+    b = lm.b @ np.array([fh + sh, fm + sm]) * sea.amplitude_ft
+    return np.linalg.solve(1j * we * np.eye(5) - (lm.a if a is None else a), b)
+
+
+def wave_run(p: CraftParams, sea, *, settle_periods: int = 30, analysis_periods: int = 20,
+             samples_per_period: int = 48, ramp_periods: int = 10, rtol: float = 1e-8) -> WaveRun:
+    """Integrate the non-linear model from trim in ``sea`` (``contact.RegularWave``), its amplitude
+    ramped in over ``ramp_periods``, for settle + analysis whole encounter periods (solve_ivp, DOP853).
+
+    The model holds while the plenum keeps a volume; a run in which the waves would fill it (V_b below
+    5 % of V_n, wave–plenum contact, outside ch. II) stops there and says so in ``status``.
+    """
+    import dataclasses
+    for name, v in (("settle_periods", settle_periods), ("analysis_periods", analysis_periods),
+                    ("samples_per_period", samples_per_period), ("ramp_periods", ramp_periods)):
+        if int(v) != v or v < 1:
+            raise ValueError(f"{name}={v!r} must be a whole number >= 1")
+    if ramp_periods > settle_periods:
+        raise ValueError(f"ramp_periods={ramp_periods} must not exceed settle_periods={settle_periods}")
+    op = trim(p)
+    we = sea.omega_e(p)
+    if not we > 0:
+        raise ValueError(f"the wave's encounter frequency is {we:.3g} rad/s: wave_run needs omega_e > 0")
+    period = 2 * np.pi / we
+    sea = dataclasses.replace(sea, ramp_s=ramp_periods * period)
+    n_per = settle_periods + analysis_periods
+    time = np.linspace(0.0, n_per * period, n_per * samples_per_period + 1)
+
+    def plenum_contact(t, x):
+        return plenum.plenum_volume(p, x[0] + p.zs_ft, x[2]) - 0.05 * p.vn_ft3
+    plenum_contact.terminal = True
+
+    sol = solve_ivp(lambda t, x: forces.derivative(p, x, sea=sea, t_s=t), (0.0, time[-1]), op.state, t_eval=time,
+                    method="DOP853", rtol=rtol, atol=1e-10, events=plenum_contact)
+    if sol.status == 1:
+        status = f"plenum contact at t = {sol.t_events[0][0]:.2f} s"
+    elif not sol.success:
+        raise RuntimeError(f"non-linear integration in waves failed: {sol.message}")
+    else:
+        status = "ok"
+    from . import contact
+    gap = np.array([contact.wave_terms(p, xi[0] + p.zs_ft, xi[2], sea, ti)[2] for ti, xi in zip(sol.t, sol.y.T)])
+    return WaveRun(op=op, omega_e=we, time_s=sol.t, state=sol.y, pbbar_lbf_ft2=forces.pressure(p, sol.y),
+                   gap_area_ft2=gap, window=sol.t >= settle_periods * period - 1e-9, status=status)

@@ -148,3 +148,24 @@ def pitch_nulls(length_ft: float, g_ft_s2: float, n_max: int = 3) -> np.ndarray:
     roots = [brentq(lambda u: np.sin(u) - u * np.cos(u), (n + 0.5) * np.pi - 0.5, (n + 0.5) * np.pi - 1e-9)
              for n in range(1, n_max + 1)]
     return np.sqrt(2 * np.array(roots) * g_ft_s2 / length_ft)
+
+
+def seal_forcing(p: CraftParams, op, kx):
+    """Complex amplitudes (heave force, pitch moment) per unit wave amplitude from the wave raising the
+    bow and stern seal contact (our extension, linearised at ``op``; the thesis's B has buoyancy only).
+
+    The seal draft grows by η at the seal, η̂ = e^{±j k_x L/2} at bow and stern; the forces follow from
+    (II-20 … II-23, II-36, II-37) as in (III-22 … III-30, III-42 … III-50).
+    """
+    from .forces import arms, end_drafts
+    fwd, aft = arms(p)
+    k = p.seal_contact_factor
+    bow, stern = end_drafts(p, op.draft_ft, op.theta_rad)
+    x1, x2 = k * bow, k * stern
+    h1, h2 = -op.pbbar_lbf_ft2 * p.width_ft * x1, -p.sealp_lbf_ft2 * p.width_ft * x2
+    eta_bow, eta_stern = np.exp(1j * np.asarray(kx) * p.length_ft / 2), np.exp(-1j * np.asarray(kx) * p.length_ft / 2)
+    dh1 = -op.pbbar_lbf_ft2 * p.width_ft * k * eta_bow
+    dh2 = -p.sealp_lbf_ft2 * p.width_ft * k * eta_stern
+    dp1 = -(fwd - x1 / 2) * dh1 + h1 * k * eta_bow / 2
+    dp2 = (aft + x2 / 2) * dh2 + h2 * k * eta_stern / 2
+    return dh1 + dh2, dp1 + dp2
