@@ -19,5 +19,7 @@ html:
   home_page_in_navbar: true
 
 sphinx:
+  local_extensions:
+    offline_mathjax: _ext
   config:
     html_show_copyright: false

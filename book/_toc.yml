@@ -12,6 +12,12 @@ parts:
       - file: chapters/bode_cross
       - file: chapters/bode_following
       - file: chapters/pitch_spectra
-  - caption: Notes
+  - caption: Beyond the thesis (listing 3, ch. V.E, VII.B)
     chapters:
+      - file: chapters/root_locus
+      - file: chapters/describing_function
+  - caption: Reference
+    chapters:
+      - file: chapters/claims
+      - file: chapters/figure_index
       - file: reading_the_source

@@ -115,6 +115,17 @@ def _at_encounter(ds, omega_i, **sel):
     return float(np.interp(omega_i, s.omega_i.values, s.omega_e.values))
 
 
+def _resonant_frequency(ds, speed):
+    """The frequency of the strongest pitch line over the runs with amplitude > 0.1 ft at ``speed``."""
+    if speed not in ds.speed_kts or not np.any(ds.amplitude_ft > 0.1):
+        return float("nan")
+    s = ds.sel(speed_kts=speed).where(ds.amplitude_ft > 0.1, drop=True)
+    forced, free = s.forced_deg.values.ravel(), s.free_deg.values.ravel()
+    freq = np.where(forced >= free, s.omega_e.values.ravel(), s.free_rad_s.values.ravel())
+    strongest = np.fmax(forced, free)
+    return float(freq[np.nanargmax(strongest)]) if np.any(np.isfinite(strongest)) else float("nan")
+
+
 _A = thesis.AHEAD
 _N = thesis.NULLS
 _S = thesis.SPECTRA_15KTS
@@ -149,6 +160,13 @@ CHECKS: list[Check] = [
           Tolerance(rel=0.1, reason="an earlier model version, quoted to 2 digits"),
           "ours without planing (C_la = 0) is the same at every speed, as the thesis says (the chapter shows the "
           "line), but 2.82 rad/s, not 3.3"),
+    # ch. V.E.1, the non-linear mode, against the non-linear model in waves
+    *[Check(f"nonlinear.lock_{int(v)}kts", thesis.NONLINEAR_MODE["lock_frequency"], "describing_function",
+            (lambda ds, v=v: _resonant_frequency(ds, v)), Tolerance(rel=0.1, reason="the thesis reads it off Booth's "
+                                                                      "coarse 1 rad/s grid"),
+            "ours: the frequency of the largest simulated pitch line (forced or self-excited) over the runs with "
+            "wave amplitude > 0.1 ft at this speed")
+      for v in (10.0, 20.0, 30.0)],
     # ch. IV.C
     Check("step.pitch_rate_frequency", thesis.PITCH_FREQUENCY["step_linear"], "time_validation",
           lambda ds: crossing_frequency(ds.time_s, ds.omega_deg_s.sel(model="linear")), TRIM_TOLERANCE["omega_p_rad_s"],

@@ -3,6 +3,7 @@
     xr3 trim [--speed-kts 20 --weight-lbf 6500 …] [--method root|thesis] [--json]
     xr3 studies list
     xr3 studies run [NAME …] [-p NAME VALUE …]
+    xr3 sweep STUDY -p NAME 10,20,30 -p NAME 6000:7000:5 [--workers 2 | --scheduler ADDRESS]
     xr3 book
     xr3 all                    every study with the thesis defaults, then the book
 
@@ -12,8 +13,10 @@ Bad arguments give a one-line error and exit status 2; a failed computation exit
 from __future__ import annotations
 
 import argparse
+import ast
 import json
 import sys
+from pathlib import Path
 
 from . import runner
 from .linear import linearize
@@ -31,14 +34,12 @@ def _fail(message: str, code: int) -> int:
     return code
 
 
-def _number(text: str):
-    """A -p value as papermill would take it: int, float, or the text itself."""
-    for kind in (int, float):
-        try:
-            return kind(text)
-        except ValueError:
-            pass
-    return text
+def _value(text: str):
+    """A -p value: a Python literal (number, list, quoted string), else the text itself."""
+    try:
+        return ast.literal_eval(text)
+    except (ValueError, SyntaxError):
+        return text
 
 
 def _trim(args) -> int:
@@ -69,7 +70,7 @@ def _trim(args) -> int:
 
 def _studies_run(args) -> int:
     names = args.names or runner.available()
-    params = {name: _number(value) for name, value in args.p}
+    params = {name: _value(value) for name, value in args.p}
     for name in names:
         out = runner.run(name, params)
         print(f"{name}: {out}")
@@ -80,6 +81,25 @@ def _studies_list(args) -> int:
     for name in runner.available():
         params = runner.parameters(name)
         print(f"{name}: " + ", ".join(f"{k}={v['default']}" for k, v in params.items()))
+    return 0
+
+
+def _sweep(args) -> int:
+    from . import sweeps
+    settings = {}
+    for name, value in args.p:
+        literal = value.strip().startswith(("[", "'", '"'))
+        settings[name] = value if ("," in value or ":" in value) and not literal else _value(value)
+    out = sweeps.sweep(args.study, settings, out_dir=args.out, workers=args.workers, scheduler=args.scheduler)
+    print(f"sweep {args.study}: {out}")
+    return 0
+
+
+def _golden(args) -> int:
+    import tempfile
+    with tempfile.TemporaryDirectory(prefix="xr3-golden-") as tmp:
+        for path in runner.regenerate_golden(Path(tmp)):
+            print(f"golden: {path}")
     return 0
 
 
@@ -115,7 +135,17 @@ def parser() -> argparse.ArgumentParser:
                    help="set a study parameter")
     r.set_defaults(func=_studies_run)
     s.add_parser("list", help="studies and their parameters").set_defaults(func=_studies_list)
+    w = sub.add_parser("sweep", help="run a study over a grid of parameters and combine the datasets")
+    w.add_argument("study")
+    w.add_argument("-p", nargs=2, action="append", default=[], metavar=("NAME", "VALUES"),
+                   help="a,b,c lists values; start:stop:n gives n values; a single value is held fixed")
+    w.add_argument("--workers", type=int, default=2, help="local worker processes (default 2)")
+    w.add_argument("--scheduler", default=None, metavar="ADDRESS", help="run on a dask.distributed scheduler instead")
+    w.add_argument("--out", type=Path, default=None, metavar="DIR", help="folder of the sweep (default results/sweeps)")
+    w.set_defaults(func=_sweep)
     sub.add_parser("book", help="build the book from the executed studies").set_defaults(func=_book)
+    sub.add_parser("golden", help="regenerate tests/golden from the golden parameters (on purpose)").set_defaults(
+        func=_golden)
     sub.add_parser("all", help="every study with the thesis defaults, then the book").set_defaults(func=_all)
     return top
 

@@ -40,8 +40,8 @@ _Z, _ZD, _TH, _OM, _MB = range(5)
 
 def first_harmonic(f, amplitude: float, bias: float = 0.0, n: int = 4096):
     """Mean and complex fundamental gain of y = f(bias + a sin ψ) over one period, by the rectangle
-    rule on n phases (exact for trigonometric polynomials of degree < n): returns (ȳ, N_1) with the
-    fundamental ≈ Im(N_1 a e^{jψ}), i.e. N_1 = (b_1 + j a_1)/a."""
+    rule on n phases (exact for trigonometric polynomials of degree < n; O(n⁻²) at a kink): returns
+    (ȳ, N_1) with the fundamental ≈ Im(N_1 a e^{jψ}), i.e. N_1 = (b_1 + j a_1)/a."""
     if not amplitude > 0:
         raise ValueError(f"amplitude={amplitude!r} must be > 0")
     psi = 2 * np.pi * np.arange(n) / n
@@ -56,6 +56,9 @@ def gap_describing_function(amplitude, bias):
     beta = np.arcsin(np.clip(r0 / a, -1.0, 1.0))
     n1 = (beta - np.pi / 2 + np.sin(beta) * np.cos(beta)) / np.pi
     mean = (a * np.cos(beta) - r0 * (np.pi / 2 - beta)) / np.pi
+    # exactly 0 when the bias exceeds the swing (never a gap), exactly the line when it always gaps
+    n1 = np.where(r0 >= a, 0.0, np.where(r0 <= -a, -1.0, n1))
+    mean = np.where(r0 >= a, 0.0, np.where(r0 <= -a, -r0, mean))
     return n1, mean
 
 
@@ -230,3 +233,14 @@ def forced(lm: LinearModel, forcing: np.ndarray, eta_bow: complex, omega_e: floa
             break
     stable = bool(np.all(np.linalg.eigvals(a_eq).real < 0))
     return ForcedSolution(x, float(abs(x[_TH])), a, r0, n1, stable, converged)
+
+
+def wave_forcing(lm: LinearModel, sea):
+    """(ẋ forcing amplitude, η̂ at the bow) of a regular wave for :func:`forced`: buoyancy and seal
+    contact, as the non-linear model has them."""
+    from . import waves
+    p = lm.op.params
+    kx = sea.kx(p)
+    fh, fm = waves.direct_forcing(p, kx)
+    sh, sm = waves.seal_forcing(p, lm.op, kx)
+    return lm.b @ np.array([fh + sh, fm + sm]) * sea.amplitude_ft, sea.amplitude_ft * np.exp(1j * kx * p.length_ft / 2)

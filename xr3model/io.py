@@ -35,6 +35,54 @@ ATTRS: dict[str, tuple[str, str]] = {
     "branch_imag": ("imaginary part of the eigenvalue on the branch", "s-1"),
     "branch_mode": ("mode the branch belongs to, named at the first point of the sweep", ""),
     "growth_rate_s": ("largest real part of the mode's eigenvalues (> 0 unstable)", "s-1"),
+    # describing function and the non-linear model in waves
+    "amplitude_ft": ("regular-wave amplitude", "ft"),
+    "omega_factor": ("encounter frequency over the linear pitch frequency", "1"),
+    "curve_factor": ("encounter frequency over the linear pitch frequency (prediction grid)", "1"),
+    "forced_deg": ("simulated pitch amplitude at the encounter frequency", "degree"),
+    "half_deg": ("simulated pitch amplitude at half the encounter frequency", "degree"),
+    "second_deg": ("simulated pitch amplitude at twice the encounter frequency", "degree"),
+    "free_deg": ("simulated pitch left after the harmonics of the forcing (sqrt 2 rms): self-excited part", "degree"),
+    "free_rad_s": ("dominant frequency of the self-excited part", "rad s-1"),
+    "heave_ft": ("simulated heave amplitude at the encounter frequency", "ft"),
+    "gap_max_ft2": ("largest gap area in the analysis window", "ft2"),
+    "gap_fraction": ("fraction of the analysis window with a gap", "1"),
+    "sim_ok": ("1 where the run kept the plenum clear of the water", "1"),
+    "linear_deg": ("pitch amplitude of the linear (thesis) model with seal forcing", "degree"),
+    "df_deg": ("pitch amplitude by harmonic balance (describing functions)", "degree"),
+    "df_stable": ("1 where the quasi-linear model at the harmonic-balance solution is stable", "1"),
+    "df_converged": ("1 where the harmonic balance converged", "1"),
+    "df_gap_input_ft": ("amplitude of the seal's relative immersion at the harmonic-balance solution", "ft"),
+    "curve_linear_deg": ("pitch amplitude of the linear (thesis) model with seal forcing", "degree"),
+    "curve_df_deg": ("pitch amplitude by harmonic balance (describing functions)", "degree"),
+    "curve_df_stable": ("1 where the quasi-linear model at the harmonic-balance solution is stable", "1"),
+    "lc_pred_deg": ("predicted self-excited pitch amplitude, calm water", "degree"),
+    "lc_pred_rad_s": ("predicted self-excited pitch frequency, calm water", "rad s-1"),
+    "lc_pred_gap_input_ft": ("seal relative-immersion amplitude of the predicted cycle", "ft"),
+    "lc_pred_bias_ft": ("mean seal immersion of the predicted cycle (self-consistent bias)", "ft"),
+    "lc_sim_deg": ("simulated self-excited pitch amplitude, calm water", "degree"),
+    "lc_sim_rad_s": ("simulated self-excited pitch frequency, calm water", "rad s-1"),
+    "lc_sim_min_bow_ft": ("lowest bow-seal immersion over the simulated cycle", "ft"),
+    "a_over_r0": ("input amplitude over bias of the gap element", "1"),
+    "bias_ratio": ("bias over input amplitude of the gap element", "1"),
+    "n1_closed": ("first-harmonic gain of the gap, closed form", "1"),
+    "n1_numeric": ("first-harmonic gain of the gap, quadrature", "1"),
+    "mean_gap_closed": ("mean gap per unit input amplitude, closed form", "1"),
+    "mean_gap_numeric": ("mean gap per unit input amplitude, quadrature", "1"),
+    "nyquist_omega": ("frequency of the loop broken at the gap", "rad s-1"),
+    "loop_real": ("real part of G(j omega), seal immersion per ft of gap", "1"),
+    "loop_imag": ("imaginary part of G(j omega), seal immersion per ft of gap", "1"),
+    # the claims table
+    "claim_key": ("claim", ""),
+    "thesis_value": ("the thesis's number", ""),
+    "our_value": ("ours, from the study's dataset", ""),
+    "difference_value": ("ours minus the thesis's", ""),
+    "status": ("reproduced, differs, beside (another model's number), not reproducible or not found", ""),
+    "quote": ("the thesis's words", ""),
+    "unit_text": ("unit of the claim", ""),
+    "tolerance_text": ("tolerance", ""),
+    "why": ("reason for the tolerance and notes", ""),
+    "study_name": ("study whose dataset holds our value", ""),
     "row": ("row of the minimal state matrix", ""),
     "col": ("column of the minimal state matrix", ""),
     # trim
@@ -87,16 +135,25 @@ ATTRS: dict[str, tuple[str, str]] = {
 
 
 #: Prefixes for a quantity of :data:`ATTRS` seen in another role.
-PREFIXES = {"table_": "TABLE OF OPERATING PARAMETERS: "}
+PREFIXES = {"table_": "TABLE OF OPERATING PARAMETERS: ", "sweep_": "swept parameter: "}
+#: Units of a study parameter, by the suffix of its name.
+SUFFIX_UNITS = {"_kts": "kt", "_lbf": "lbf", "_ft2": "ft2", "_ft": "ft", "_deg": "degree", "_rad_s": "rad s-1", "_s": "s"}
 
 
 def _attrs(name: str) -> tuple[str, str] | None:
     if name in ATTRS:
         return ATTRS[name]
+    if name in field_names():
+        d = describe(name)
+        return d["doc"], d["unit"]
     for prefix, words in PREFIXES.items():
-        if name.startswith(prefix) and name[len(prefix):] in ATTRS:
-            long_name, units = ATTRS[name[len(prefix):]]
+        rest = name[len(prefix):]
+        if name.startswith(prefix) and _attrs(rest) is not None:
+            long_name, units = _attrs(rest)
             return words + long_name, units
+        if name.startswith(prefix) and prefix == "sweep_":
+            unit = next((u for suffix, u in SUFFIX_UNITS.items() if rest.endswith(suffix)), "")
+            return words + rest, unit
     return None
 
 

@@ -19,7 +19,9 @@ RESULTS = ROOT / "results"
 
 #: Studies in book order.
 ORDER = ("trim_table", "time_validation", "bode_ahead", "wavelength_nulls", "bode_cross", "bode_following",
-         "pitch_spectra", "root_locus", "describing_function")
+         "pitch_spectra", "root_locus", "describing_function", "claims", "figure_index")
+#: Pages that gather the others' datasets (run after them).
+GATHERING = ("claims", "figure_index")
 
 
 class StudyError(RuntimeError):
@@ -66,6 +68,52 @@ def run(study: str, params: dict | None = None, *, output: Path | None = None,
     except papermill.PapermillExecutionError as err:
         raise StudyError(f"study {study!r} failed: {err.ename}: {err.evalue}") from None
     return output
+
+
+GOLDEN = ROOT / "tests" / "golden"
+#: Relative tolerance of the golden comparison: 1e-7 where the computation is algebra and root finding,
+#: 1e-4 for the describing-function study, whose simulations integrate chaotic-looking transients to rtol 1e-8.
+GOLDEN_RTOL = {"describing_function": 1e-4}
+#: Attributes that change with the checkout, not with the physics.
+VOLATILE_ATTRS = ("git_commit", "environment_lock_sha256", "xr3model_version", "command")
+
+
+def golden_parameters() -> dict[str, dict]:
+    import json
+    data = json.loads((GOLDEN / "params.json").read_text())
+    return {k: v for k, v in data.items() if not k.startswith("_")}
+
+
+def compare_golden(ds, golden, study: str) -> None:
+    """Raise AssertionError (xarray.testing) unless ``ds`` matches ``golden`` to the study's tolerance."""
+    import xarray as xr
+    rtol = GOLDEN_RTOL.get(study, 1e-7)
+    numeric = [v for v in golden.data_vars if golden[v].dtype.kind in "fciu"]
+    xr.testing.assert_allclose(ds[numeric], golden[numeric], rtol=rtol, atol=1e-12)
+    for v in golden.data_vars:
+        if v not in numeric:
+            xr.testing.assert_equal(ds[v], golden[v])
+
+
+def regenerate_golden(work: Path) -> list[Path]:
+    """Run every study with the golden parameters in ``work`` and copy their datasets into tests/golden,
+    with the claims reproduced at those parameters (claims_reproduced.txt)."""
+    from . import claims
+    from .io import write_netcdf, open_dataset
+    results = work / "results"
+    written = []
+    for study, params in golden_parameters().items():
+        run(study, params, output=work / "chapters" / f"{study}.ipynb", results_dir=results)
+    for study in [s for s in golden_parameters() if s not in GATHERING]:
+        ds = open_dataset(results / f"{study}.nc")
+        for key in VOLATILE_ATTRS:
+            ds.attrs.pop(key, None)
+        written.append(write_netcdf(ds, GOLDEN / f"{study}.nc"))
+    table = claims.evaluate(results)
+    keys = sorted(table.index[table.status == "reproduced"])
+    (GOLDEN / "claims_reproduced.txt").write_text("\n".join(keys) + "\n")
+    written.append(GOLDEN / "claims_reproduced.txt")
+    return written
 
 
 def build_book() -> None:

@@ -17,6 +17,7 @@ import xarray as xr
 from scipy.integrate import solve_ivp
 
 from . import forces, plenum, thesis
+from .analysis import dominant_frequency, harmonics
 from .linear import LinearModel, linearize, numerical_jacobian
 from .params import CraftParams
 from .trim import OperatingPoint, trim
@@ -119,12 +120,9 @@ def forced_state(lm: LinearModel, sea, a: np.ndarray | None = None) -> np.ndarra
     """Complex state amplitudes (z, ż, θ, ω, M_b) of the periodic response to ``sea`` of the linear
     model (or of state matrix ``a``, e.g. the exact Jacobian), with the seal contact forcing the
     non-linear model has (``waves.seal_forcing``)."""
-    from . import waves
-    p, we, kx = lm.op.params, sea.omega_e(lm.op.params), sea.kx(lm.op.params)
-    fh, fm = waves.direct_forcing(p, kx)
-    sh, sm = waves.seal_forcing(p, lm.op, kx)
-    b = lm.b @ np.array([fh + sh, fm + sm]) * sea.amplitude_ft
-    return np.linalg.solve(1j * we * np.eye(5) - (lm.a if a is None else a), b)
+    from .gapping import wave_forcing
+    b, _ = wave_forcing(lm, sea)
+    return np.linalg.solve(1j * sea.omega_e(lm.op.params) * np.eye(5) - (lm.a if a is None else a), b)
 
 
 def wave_run(p: CraftParams, sea, *, settle_periods: int = 30, analysis_periods: int = 20,
@@ -167,3 +165,44 @@ def wave_run(p: CraftParams, sea, *, settle_periods: int = 30, analysis_periods:
     gap = np.array([contact.wave_terms(p, xi[0] + p.zs_ft, xi[2], sea, ti)[2] for ti, xi in zip(sol.t, sol.y.T)])
     return WaveRun(op=op, omega_e=we, time_s=sol.t, state=sol.y, pbbar_lbf_ft2=forces.pressure(p, sol.y),
                    gap_area_ft2=gap, window=sol.t >= settle_periods * period - 1e-9, status=status)
+
+
+def free_oscillation(p: CraftParams, x0: np.ndarray, duration_s: float = 80.0, analysis_s: float = 30.0):
+    """Calm-water run from ``x0``; returns (pitch amplitude deg, dominant frequency rad/s, min bow
+    immersion ft) over the last ``analysis_s`` — the self-excited pitch cycle where the linear pitch
+    mode is unstable."""
+    if not 0 < analysis_s < duration_s:
+        raise ValueError(f"analysis_s={analysis_s!r} must lie in (0, duration_s={duration_s!r})")
+    time = np.arange(0.0, duration_s + 1e-9, 0.02)
+    sol = solve_ivp(lambda t, x: forces.derivative(p, x), (0.0, duration_s), x0, t_eval=time, method="DOP853",
+                    rtol=1e-8, atol=1e-10)
+    if not sol.success:
+        raise RuntimeError(f"calm-water integration failed: {sol.message}")
+    m = sol.t >= duration_s - analysis_s
+    theta = np.degrees(sol.y[2][m])
+    bow, _ = forces.end_drafts(p, sol.y[0][m] + p.zs_ft, sol.y[2][m])
+    return float((theta.max() - theta.min()) / 2), dominant_frequency(sol.t[m], theta), float(bow.min())
+
+
+def wave_point(p: CraftParams, amplitude_ft: float, omega_e: float, settle_periods: int, analysis_periods: int,
+               samples_per_period: int) -> dict:
+    """One run of the non-linear model in regular ahead seas, reduced to its spectral lines: the forced
+    pitch amplitude at ω_e and its sub- and super-harmonics (harmonic fit), and what is left — the
+    self-excited part — by its dominant frequency and amplitude (√2 × rms)."""
+    from . import contact, waves
+    wi = float(waves.incident_frequencies(p, omega_e, p.speed_kts, 180.0)[0])
+    run = wave_run(p, contact.RegularWave(amplitude_ft, wi, 180.0), settle_periods=settle_periods,
+                   analysis_periods=analysis_periods, samples_per_period=samples_per_period)
+    out = dict(status=run.status, omega_i=wi)
+    if run.status != "ok":
+        return out
+    t, theta = run.time_s[run.window], np.degrees(run.state[2][run.window])
+    mean, lines, _ = harmonics(t, theta, omega_e)
+    fitted = mean + sum((a * np.exp(1j * n * omega_e * t)).imag for n, a in lines.items())
+    rest = theta - fitted
+    _, heave, _ = harmonics(t, run.state[0][run.window], omega_e, orders=(1.0,))
+    out.update(forced_deg=abs(lines[1.0]), half_deg=abs(lines[0.5]), second_deg=abs(lines[2.0]),
+               free_deg=float(np.sqrt(2) * rest.std()), free_rad_s=dominant_frequency(t, rest),
+               heave_ft=abs(heave[1.0]), gap_max_ft2=float(run.gap_area_ft2[run.window].max()),
+               gap_fraction=float(np.mean(run.gap_area_ft2[run.window] > 0)))
+    return out

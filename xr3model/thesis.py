@@ -124,6 +124,18 @@ NULLS = {   # V-15 incident frequencies of the heave nulls, as the text quotes t
     "pitch_node_omega_i": Claim(1.75, "rad s-1", "ch. V.E.1.d", "a wave frequency of 1.75 rad/sec ... the craft's natural pitch frequency"),
 }
 
+# --- ch. V.E.1, the non-linear mode the thesis saw in Loads and Motions ----------------------------------
+NONLINEAR_MODE = {
+    "lock_frequency": Claim(4.0, "rad s-1", "ch. V.E.1", "For wave amplitudes greater than .1 ft, the resonant peak "
+                            "occurs at a frequency of 4 rad/sec, regardless of craft speed"),
+    "amplitude_threshold": Claim(0.1, "ft", "ch. V.E.1", "For small wave amplitudes, less than .1 ft, the Loads and "
+                                 "Motions resonant pitch frequency varies with craft speed in nearly an identical manner "
+                                 "with the linear system"),
+    "relaxation_time": Claim(0.66, "s", "ch. V.E.1", "the 4 rad/sec period observed for larger wave amplitudes "
+                             "represents the fastest time (.66 sec) over which gapping can occur and the fans "
+                             "sufficiently replenish the air mass"),
+}
+
 # --- ch. VI.C, the linear-system spectra at 15 kts (Figs 38, 39, 42, 43, 46, 47) ----------------------
 _VI = "ch. VI.C.2"
 SPECTRA_15KTS = {

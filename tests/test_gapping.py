@@ -1,0 +1,108 @@
+"""The gap's describing function with bias, harmonic balance, and the non-linear model in waves."""
+
+import control
+import numpy as np
+import pytest
+
+from xr3model import CraftParams, linearize, trim, waves
+from xr3model.analysis import dominant_frequency, harmonics
+from xr3model.contact import RegularWave, wave_terms
+from xr3model.gapping import (elements, first_harmonic, forced, gap_describing_function, limit_cycles,
+                              quadratic_damping_df, wave_forcing)
+from xr3model.linear import numerical_jacobian
+from xr3model.nonlinear_waves import exact_model
+from xr3model.simulate import forced_state, free_oscillation, wave_run
+
+gap = lambda r: np.maximum(0.0, -r)
+
+
+@pytest.mark.parametrize("a", [0.3, 1.0, 2.5])
+def test_centred_gap_against_python_control(a):
+    theirs = complex(np.ravel(control.describing_function(gap, a))[0])
+    mean, ours = first_harmonic(gap, a)
+    assert ours == pytest.approx(theirs, abs=1e-9)
+    assert ours == pytest.approx(-0.5, abs=1e-12)                     # the half-wave element: slope -1 half the time
+    assert mean == pytest.approx(a / np.pi, rel=1e-6)                 # rectangle rule at a kink: O(n^-2)
+
+
+@pytest.mark.parametrize("bias", [-1.5, -0.4, 0.0, 0.3, 0.9, 1.2])
+def test_biased_gap_closed_form_against_quadrature(bias):
+    n1, mean = gap_describing_function(1.0, bias)
+    qmean, qn1 = first_harmonic(gap, 1.0, bias)
+    assert float(n1) == pytest.approx(qn1.real, abs=1e-7) and abs(qn1.imag) < 1e-12
+    assert float(mean) == pytest.approx(qmean, abs=1e-7)
+    if bias >= 1.0:
+        assert float(n1) == 0.0 and float(mean) == 0.0               # no gap while the bias exceeds the swing
+    if bias <= -1.0:
+        assert float(n1) == pytest.approx(-1.0) and float(mean) == pytest.approx(-bias)
+
+
+def test_quadratic_damping_df_against_quadrature():
+    b = 0.7
+    _, n = first_harmonic(lambda v: v * np.abs(v), b)
+    assert quadratic_damping_df(b) == pytest.approx(n.real, rel=1e-9)
+
+
+def test_calm_water_has_no_gap_at_trim(params, op):
+    force, moment, area, eta_b, eta_s = wave_terms(params, op.draft_ft, op.theta_rad, None, 0.0)
+    assert force == moment == area == eta_b == eta_s == 0.0
+    assert elements(linearize(op)).r0_ft == pytest.approx(0.497, abs=1e-3)
+
+
+def test_small_waves_reproduce_the_exact_linear_response():
+    """Vanishing amplitude, where a forced steady state exists (the fin makes pitch stable at 20 kts):
+    the non-linear model in waves against the periodic solution of its exact linearisation."""
+    p = CraftParams(fin_area_ft2=5.0)
+    op = trim(p)
+    lm = linearize(op)
+    jac = numerical_jacobian(p, op.state)
+    sea = RegularWave(0.001, 2.0, 180.0)
+    run = wave_run(p, sea, settle_periods=16, analysis_periods=8, samples_per_period=32, ramp_periods=4)
+    exact, thesis_linear = forced_state(lm, sea, jac), forced_state(lm, sea)
+    t = run.time_s[run.window]
+    for row in (0, 2):
+        _, lines, _ = harmonics(t, run.state[row][run.window], run.omega_e)
+        assert lines[1.0] == pytest.approx(exact[row], rel=2e-3), row
+        assert abs(lines[1.0] / thesis_linear[row] - 1) < 0.05       # the thesis's coefficients: within a few %
+
+
+def test_seal_forcing_is_the_jacobian_of_the_contact_model(params, op):
+    """waves.seal_forcing against finite differences of the non-linear loads in the wave amplitude."""
+    from xr3model import forces
+    kx = 0.0                                                        # eta = A at both seals, at t = pi/(2 w)
+    sea = lambda amp: RegularWave(amp, 1e-6, 180.0, "projected")
+    x = op.state
+    h = 1e-6
+    d = (forces.derivative(params, x, sea=sea(h), t_s=np.pi / 2 / sea(h).omega_e(params))
+         - forces.derivative(params, x)) / h
+    fh, fm = waves.direct_forcing(params, kx)
+    sh, sm = waves.seal_forcing(params, op, kx)
+    assert d[1] * params.mass_slug == pytest.approx((fh + sh).real, rel=1e-4)
+    assert d[3] * params.iyy_slug_ft2 == pytest.approx((fm + sm).real, rel=1e-4)
+
+
+def test_limit_cycle_prediction_against_simulation():
+    """20 kts, no fin: the linear pitch mode is unstable; harmonic balance with the damping and gap
+    describing functions predicts the self-excited cycle the non-linear model settles on."""
+    p = CraftParams()
+    ex = exact_model(p)
+    cycles = [c for c in limit_cycles(ex) if c.stable]
+    assert len(cycles) == 1
+    c = cycles[0]
+    assert c.state.gap_input_amplitude_ft > c.state.bias_ft > 0      # the bow seal gaps on this cycle
+    amp, freq, bow = free_oscillation(p, ex.op.state + c.state.mode.imag, duration_s=40.0, analysis_s=15.0)
+    assert np.degrees(c.theta_amplitude_rad) == pytest.approx(amp, rel=0.06)
+    assert c.omega_rad_s == pytest.approx(freq, rel=0.01)
+    assert bow < 0
+
+
+def test_forced_harmonic_balance_off_resonance_matches_the_linear_response():
+    # far below resonance and at small amplitude nothing gaps: harmonic balance is the linear response
+    p = CraftParams(fin_area_ft2=5.0)
+    ex = exact_model(p)
+    sea = RegularWave(0.01, 1.2, 180.0)
+    f, eta = wave_forcing(ex, sea)
+    sol = forced(ex, f, eta, sea.omega_e(p))
+    lin = np.linalg.solve(1j * sea.omega_e(p) * np.eye(5) - ex.a, f)
+    assert sol.converged and sol.stable and sol.n1 == 0.0
+    assert sol.state[2] == pytest.approx(lin[2], rel=1e-3)

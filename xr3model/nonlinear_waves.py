@@ -1,0 +1,127 @@
+"""The non-linear model in regular waves beside the linear and describing-function predictions.
+
+:func:`experiment` runs the non-linear model (``simulate.wave_point``) over speed × wave amplitude ×
+encounter frequency in parallel worker processes, and sets beside each run the linear response of
+the thesis's model (with the seal contact forcing the non-linear model has) and the harmonic-balance
+solution of :func:`gapping.forced` about the exact linearisation; :func:`limit_cycle_table` compares
+the predicted self-excited pitch cycle in calm water with simulation.  Frequencies are given as
+multiples of each speed's linear pitch frequency, so every speed is sampled across its resonance.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import xarray as xr
+
+from . import contact, gapping, waves
+from .linear import linearize, numerical_jacobian
+from .params import CraftParams
+from .simulate import free_oscillation, wave_point
+from .trim import trim
+
+SIM_KEYS = ("forced_deg", "half_deg", "second_deg", "free_deg", "free_rad_s", "heave_ft", "gap_max_ft2", "gap_fraction")
+
+
+def exact_model(p: CraftParams):
+    """The linear model with its A replaced by the numerical Jacobian of the non-linear model, the base
+    of the describing-function predictions for that model."""
+    lm = linearize(trim(p))
+    return dataclasses.replace(lm, a=numerical_jacobian(p, lm.op.state))
+
+
+def pitch_frequency(p: CraftParams) -> float:
+    return float({m.name: m for m in linearize(trim(p)).modes()}["pitch"].omega_n_rad_s)
+
+
+def _run(args):
+    return wave_point(*args)
+
+
+def predictions(p: CraftParams, amplitude_ft: float, omega_e: float) -> dict:
+    """Linear (thesis model) and describing-function pitch amplitudes (deg) of the forced line."""
+    wi = float(waves.incident_frequencies(p, omega_e, p.speed_kts, 180.0)[0])
+    sea = contact.RegularWave(amplitude_ft, wi, 180.0)
+    lm, ex = linearize(trim(p)), exact_model(p)
+    f_lin, _ = gapping.wave_forcing(lm, sea)
+    linear = np.linalg.solve(1j * omega_e * np.eye(5) - lm.a, f_lin)
+    f, eta_bow = gapping.wave_forcing(ex, sea)
+    df = gapping.forced(ex, f, eta_bow, omega_e)
+    return dict(linear_deg=float(np.degrees(abs(linear[2]))), df_deg=float(np.degrees(df.theta_amplitude_rad)),
+                df_stable=int(df.stable), df_converged=int(df.converged), df_gap_input_ft=df.gap_input_amplitude_ft)
+
+
+def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, settle_periods: int = 120,
+               analysis_periods: int = 30, samples_per_period: int = 24, workers: int = 2) -> xr.Dataset:
+    """Simulations and predictions over (speed_kts, amplitude_ft, omega_factor)."""
+    speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))
+    if np.any(amps <= 0) or np.any(factors <= 0):
+        raise ValueError("amplitudes_ft and omega_factors must be > 0")
+    params = {s: base.replace(speed_kts=float(s)) for s in speeds}
+    wp = {s: pitch_frequency(params[s]) for s in speeds}
+    grid = list(itertools.product(speeds, amps, factors))
+    jobs = [(params[s], float(a), float(f * wp[s]), settle_periods, analysis_periods, samples_per_period) for s, a, f in grid]
+    if workers > 1:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            sims = list(pool.map(_run, jobs))
+    else:
+        sims = [_run(j) for j in jobs]
+    shape = (len(speeds), len(amps), len(factors))
+    data = {k: np.full(shape, np.nan) for k in SIM_KEYS + ("linear_deg", "df_deg", "df_gap_input_ft")}
+    data.update(df_stable=np.zeros(shape, np.int8), df_converged=np.zeros(shape, np.int8),
+                sim_ok=np.zeros(shape, np.int8))
+    omega_e = np.zeros(shape)
+    for idx, (job, sim) in zip(np.ndindex(*shape), zip(jobs, sims)):
+        omega_e[idx] = job[2]
+        data["sim_ok"][idx] = int(sim["status"] == "ok")
+        for k in SIM_KEYS:
+            data[k][idx] = sim.get(k, np.nan)
+        for k, v in predictions(job[0], job[1], job[2]).items():
+            data[k][idx] = v
+    dims = ("speed_kts", "amplitude_ft", "omega_factor")
+    ds = xr.Dataset({k: (dims, v) for k, v in data.items()},
+                    coords={"speed_kts": speeds, "amplitude_ft": amps, "omega_factor": factors,
+                            "omega_e": (dims, omega_e), "omega_p_rad_s": ("speed_kts", [wp[s] for s in speeds])})
+    return ds
+
+
+def df_curves(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors) -> xr.Dataset:
+    """Describing-function and linear forced pitch amplitude on a fine frequency grid (no simulation)."""
+    speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))
+    out = {k: np.full((len(speeds), len(amps), len(factors)), np.nan) for k in ("curve_linear_deg", "curve_df_deg")}
+    stable = np.zeros(out["curve_df_deg"].shape, np.int8)
+    for i, s in enumerate(speeds):
+        p = base.replace(speed_kts=float(s))
+        wp = pitch_frequency(p)
+        for j, a in enumerate(amps):
+            for k, f in enumerate(factors):
+                pr = predictions(p, float(a), float(f * wp))
+                out["curve_linear_deg"][i, j, k], out["curve_df_deg"][i, j, k] = pr["linear_deg"], pr["df_deg"]
+                stable[i, j, k] = pr["df_stable"]
+    dims = ("speed_kts", "amplitude_ft", "curve_factor")
+    return xr.Dataset({**{k: (dims, v) for k, v in out.items()}, "curve_df_stable": (dims, stable)},
+                      coords={"speed_kts": speeds, "amplitude_ft": amps, "curve_factor": factors})
+
+
+def limit_cycle_table(base: CraftParams, speeds_kts, duration_s: float = 80.0, analysis_s: float = 30.0) -> xr.Dataset:
+    """Predicted (harmonic balance about the exact linearisation) and simulated self-excited pitch
+    cycle in calm water at each speed; NaN where the linear pitch mode is stable (no cycle)."""
+    speeds = np.atleast_1d(np.asarray(speeds_kts, dtype=float))
+    keys = ("lc_pred_deg", "lc_pred_rad_s", "lc_pred_gap_input_ft", "lc_pred_bias_ft", "lc_sim_deg", "lc_sim_rad_s",
+            "lc_sim_min_bow_ft")
+    out = {k: np.full(len(speeds), np.nan) for k in keys}
+    for i, s in enumerate(speeds):
+        p = base.replace(speed_kts=float(s))
+        ex = exact_model(p)
+        cycles = [c for c in gapping.limit_cycles(ex) if c.stable]
+        if not cycles:
+            continue
+        c = cycles[0]
+        out["lc_pred_deg"][i], out["lc_pred_rad_s"][i] = np.degrees(c.theta_amplitude_rad), c.omega_rad_s
+        out["lc_pred_gap_input_ft"][i], out["lc_pred_bias_ft"][i] = c.state.gap_input_amplitude_ft, c.state.bias_ft
+        amp, freq, bow = free_oscillation(p, ex.op.state + c.state.mode.imag, duration_s, analysis_s)
+        out["lc_sim_deg"][i], out["lc_sim_rad_s"][i], out["lc_sim_min_bow_ft"][i] = amp, freq, bow
+    return xr.Dataset({k: ("speed_kts", v) for k, v in out.items()}, coords={"speed_kts": speeds})
