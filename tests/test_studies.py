@@ -102,7 +102,7 @@ def test_bad_value_fails_naming_it_and_leaves_no_results(tmp_path, name, value, 
     with pytest.raises(papermill.PapermillExecutionError, match=words):
         papermill.execute_notebook(str(ROOT / "studies" / "trim_table.ipynb"), str(tmp_path / "out.ipynb"),
                                    parameters={name: value, "results_dir": str(tmp_path / "results")},
-                                   cwd=str(ROOT / "studies"), kernel_name="python3", progress_bar=False)
+                                   cwd=str(ROOT), kernel_name="python3", progress_bar=False)
     assert not (tmp_path / "results").exists() or not any((tmp_path / "results").iterdir())
 
 

@@ -50,6 +50,8 @@ ATTRS: dict[str, tuple[str, str]] = {
     "sim_ok": ("1 where the run kept the plenum clear of the water", "1"),
     "linear_deg": ("pitch amplitude of the linear (thesis) model with seal forcing", "degree"),
     "df_deg": ("pitch amplitude by harmonic balance (describing functions)", "degree"),
+    "df_high_deg": ("harmonic-balance pitch amplitude from a start 20 times the first solution", "degree"),
+    "curve_df_high_deg": ("harmonic-balance pitch amplitude from a start 20 times the first solution", "degree"),
     "df_stable": ("1 where the quasi-linear model at the harmonic-balance solution is stable", "1"),
     "df_converged": ("1 where the harmonic balance converged", "1"),
     "df_gap_input_ft": ("amplitude of the seal's relative immersion at the harmonic-balance solution", "ft"),
@@ -136,6 +138,8 @@ ATTRS: dict[str, tuple[str, str]] = {
 
 #: Prefixes for a quantity of :data:`ATTRS` seen in another role.
 PREFIXES = {"table_": "TABLE OF OPERATING PARAMETERS: ", "sweep_": "swept parameter: "}
+#: A response seen as gain or phase.
+SUFFIXES = {"_db": ("gain 10 log10 |H| (V-3)", "dB"), "_phase_deg": ("phase, unwrapped along frequency (V-4)", "degree")}
 #: Units of a study parameter, by the suffix of its name.
 SUFFIX_UNITS = {"_kts": "kt", "_lbf": "lbf", "_ft2": "ft2", "_ft": "ft", "_deg": "degree", "_rad_s": "rad s-1", "_s": "s"}
 
@@ -146,6 +150,10 @@ def _attrs(name: str) -> tuple[str, str] | None:
     if name in field_names():
         d = describe(name)
         return d["doc"], d["unit"]
+    for suffix, (words, unit) in SUFFIXES.items():
+        base = name[: -len(suffix)]
+        if name.endswith(suffix) and base in ATTRS:
+            return f"{ATTRS[base][0].replace(' (complex)', '')}, {words}", unit
     for prefix, words in PREFIXES.items():
         rest = name[len(prefix):]
         if name.startswith(prefix) and _attrs(rest) is not None:

@@ -50,7 +50,10 @@ def predictions(p: CraftParams, amplitude_ft: float, omega_e: float) -> dict:
     linear = np.linalg.solve(1j * omega_e * np.eye(5) - lm.a, f_lin)
     f, eta_bow = gapping.wave_forcing(ex, sea)
     df = gapping.forced(ex, f, eta_bow, omega_e)
+    # a second solution, if any, from a start 20 times larger: two different answers would mean a jump
+    high = gapping.forced(ex, f, eta_bow, omega_e, start=20 * df.state)
     return dict(linear_deg=float(np.degrees(abs(linear[2]))), df_deg=float(np.degrees(df.theta_amplitude_rad)),
+                df_high_deg=float(np.degrees(high.theta_amplitude_rad)) if high.converged else float("nan"),
                 df_stable=int(df.stable), df_converged=int(df.converged), df_gap_input_ft=df.gap_input_amplitude_ft)
 
 
@@ -70,7 +73,7 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, s
     else:
         sims = [_run(j) for j in jobs]
     shape = (len(speeds), len(amps), len(factors))
-    data = {k: np.full(shape, np.nan) for k in SIM_KEYS + ("linear_deg", "df_deg", "df_gap_input_ft")}
+    data = {k: np.full(shape, np.nan) for k in SIM_KEYS + ("linear_deg", "df_deg", "df_high_deg", "df_gap_input_ft")}
     data.update(df_stable=np.zeros(shape, np.int8), df_converged=np.zeros(shape, np.int8),
                 sim_ok=np.zeros(shape, np.int8))
     omega_e = np.zeros(shape)
@@ -91,7 +94,8 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, s
 def df_curves(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors) -> xr.Dataset:
     """Describing-function and linear forced pitch amplitude on a fine frequency grid (no simulation)."""
     speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))
-    out = {k: np.full((len(speeds), len(amps), len(factors)), np.nan) for k in ("curve_linear_deg", "curve_df_deg")}
+    out = {k: np.full((len(speeds), len(amps), len(factors)), np.nan)
+           for k in ("curve_linear_deg", "curve_df_deg", "curve_df_high_deg")}
     stable = np.zeros(out["curve_df_deg"].shape, np.int8)
     for i, s in enumerate(speeds):
         p = base.replace(speed_kts=float(s))
@@ -100,6 +104,7 @@ def df_curves(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors) -> xr
             for k, f in enumerate(factors):
                 pr = predictions(p, float(a), float(f * wp))
                 out["curve_linear_deg"][i, j, k], out["curve_df_deg"][i, j, k] = pr["linear_deg"], pr["df_deg"]
+                out["curve_df_high_deg"][i, j, k] = pr["df_high_deg"]
                 stable[i, j, k] = pr["df_stable"]
     dims = ("speed_kts", "amplitude_ft", "curve_factor")
     return xr.Dataset({**{k: (dims, v) for k, v in out.items()}, "curve_df_stable": (dims, stable)},

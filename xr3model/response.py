@@ -9,7 +9,9 @@ incident frequency and the heading, which is why this is written by hand (and he
 ill-conditioned (cond > 1e8, near a defective A) falls back to batched ``numpy.linalg.solve``.
 
 Complex amplitudes use f(t) = Im(f̂ e^{jω_e t}) (a wave-forcing sine has amplitude 1, a cosine j).
-Heave and P̄_b are per unit wave amplitude A, pitch per unit wave slope k A, as the thesis plots them.
+Heave and P̄_b are per unit wave amplitude A, pitch per unit wave slope k A, as the thesis plots them;
+each comes with its gain in the thesis's decibels (``<name>_db``, V-3) and its phase unwrapped along
+the frequency (``<name>_phase_deg``, V-4).
 """
 
 from __future__ import annotations
@@ -101,7 +103,11 @@ def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts,
               "wavelength_ft": (dims, lam), "l_over_lambda": (dims, p.length_ft / lam)}
     if omega_i is not None:
         coords["encounter_branch"] = (dims, encounter_branch(p, wi, s, h))
-    return xr.Dataset({k_: (dims, v) for k_, v in data.items()}, coords=coords)
+    ds = xr.Dataset({k_: (dims, v) for k_, v in data.items()}, coords=coords)
+    for name in RESPONSES:                            # as the thesis plots them (V-3, V-4)
+        ds[f"{name}_db"] = db(ds[name])
+        ds[f"{name}_phase_deg"] = phase_deg(ds[name], given_name)
+    return ds
 
 
 def encounter_branch(p: CraftParams, omega_i, speed_kts, heading_deg):

@@ -63,7 +63,7 @@ def run(study: str, params: dict | None = None, *, output: Path | None = None,
     output = Path(output or CHAPTERS / f"{study}.ipynb")
     output.parent.mkdir(parents=True, exist_ok=True)
     try:
-        papermill.execute_notebook(str(_path(study)), str(output), parameters=params, cwd=str(STUDIES),
+        papermill.execute_notebook(str(_path(study)), str(output), parameters=params, cwd=str(ROOT),
                                    kernel_name="python3", progress_bar=False, log_output=log_output)
     except papermill.PapermillExecutionError as err:
         raise StudyError(f"study {study!r} failed: {err.ename}: {err.evalue}") from None
