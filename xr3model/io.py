@@ -85,6 +85,8 @@ ATTRS: dict[str, tuple[str, str]] = {
     "tolerance_text": ("tolerance", ""),
     "why": ("reason for the tolerance and notes", ""),
     "study_name": ("study whose dataset holds our value", ""),
+    "lc_loop_real": ("real part of G(j omega*) at the predicted cycle", "1"),
+    "lc_loop_imag": ("imaginary part of G(j omega*) at the predicted cycle", "1"),
     "row": ("row of the minimal state matrix", ""),
     "col": ("column of the minimal state matrix", ""),
     # trim
