@@ -81,13 +81,8 @@ def peak(ds, var, lo, hi, **sel) -> float:
 
 
 def null(ds, var, lo, hi, **sel) -> float:
-    """The deepest local minimum of ``var`` (dB) in [lo, hi], refined; NaN if there is none."""
-    we, y = curve(ds, var, lo, hi, **sel)
-    minima = local_extrema(we, y, "min")
-    if not len(minima):
-        return float("nan")
-    depth = np.interp(np.log(minima), np.log(we), y)
-    return float(minima[np.argmin(depth)])
+    """The deepest local minimum of ``var`` (dB) in lo ≤ ω_e ≤ hi (ω_e > 0), refined; NaN if there is none."""
+    return extremum_in(ds, var, "omega_e", lo, hi, "min", **sel)
 
 
 def rolloff(ds, var, lo, hi, **sel) -> float:
@@ -102,7 +97,8 @@ def extremum_in(ds, var, coord, lo, hi, kind="min", **sel) -> float:
     s = ds.sel(**sel)
     x, y = np.ravel(s[coord].values), np.ravel(db(s[var]).values)
     keep = (x >= lo) & (x <= hi)
-    x, y = x[keep], y[keep]
+    order = np.argsort(x[keep])
+    x, y = x[keep][order], y[keep][order]
     found = local_extrema(x, y, kind)
     if not len(found):
         return float("nan")

@@ -20,7 +20,7 @@ import xarray as xr
 from . import contact, gapping, waves
 from .linear import linearize, numerical_jacobian
 from .params import CraftParams
-from .simulate import free_oscillation, wave_point
+from .simulate import forced_state, free_oscillation, wave_point
 from .trim import trim
 
 SIM_KEYS = ("forced_deg", "half_deg", "second_deg", "free_deg", "free_rad_s", "heave_ft", "gap_max_ft2", "gap_fraction")
@@ -46,8 +46,7 @@ def predictions(p: CraftParams, amplitude_ft: float, omega_e: float) -> dict:
     wi = float(waves.incident_frequencies(p, omega_e, p.speed_kts, 180.0)[0])
     sea = contact.RegularWave(amplitude_ft, wi, 180.0)
     lm, ex = linearize(trim(p)), exact_model(p)
-    f_lin, _ = gapping.wave_forcing(lm, sea)
-    linear = np.linalg.solve(1j * omega_e * np.eye(5) - lm.a, f_lin)
+    linear = forced_state(lm, sea)
     f, eta_bow = gapping.wave_forcing(ex, sea)
     df = gapping.forced(ex, f, eta_bow, omega_e)
     # a second solution, if any, from a start 20 times larger: two different answers would mean a jump
@@ -57,8 +56,8 @@ def predictions(p: CraftParams, amplitude_ft: float, omega_e: float) -> dict:
                 df_stable=int(df.stable), df_converged=int(df.converged), df_gap_input_ft=df.gap_input_amplitude_ft)
 
 
-def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, settle_periods: int = 120,
-               analysis_periods: int = 30, samples_per_period: int = 24, workers: int = 2) -> xr.Dataset:
+def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, settle_periods: int = 90,
+               analysis_periods: int = 20, samples_per_period: int = 24, workers: int = 2) -> xr.Dataset:
     """Simulations and predictions over (speed_kts, amplitude_ft, omega_factor)."""
     speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))
     if np.any(amps <= 0) or np.any(factors <= 0):

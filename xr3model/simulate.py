@@ -9,6 +9,7 @@ model (ch. II) is integrated by scipy's ``solve_ivp`` from the same trim.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import control
@@ -16,13 +17,14 @@ import numpy as np
 import xarray as xr
 from scipy.integrate import solve_ivp
 
-from . import forces, plenum, thesis
+from . import contact, forces, plenum, thesis, waves
 from .analysis import dominant_frequency, harmonics
+from .gapping import wave_forcing
 from .linear import LinearModel, linearize, numerical_jacobian
 from .params import CraftParams
 from .trim import OperatingPoint, trim
 
-#: The quantities the thesis plots in Figs 5–14, and how to get them from the minimal outputs.
+#: The quantities the thesis plots in Figs 5–14.
 SERIES = ("pbbar_lbf_ft2", "z2dot_ft_s2", "draft_in", "omega_deg_s", "theta_deg")
 
 
@@ -120,7 +122,6 @@ def forced_state(lm: LinearModel, sea, a: np.ndarray | None = None) -> np.ndarra
     """Complex state amplitudes (z, ż, θ, ω, M_b) of the periodic response to ``sea`` of the linear
     model (or of state matrix ``a``, e.g. the exact Jacobian), with the seal contact forcing the
     non-linear model has (``waves.seal_forcing``)."""
-    from .gapping import wave_forcing
     b, _ = wave_forcing(lm, sea)
     return np.linalg.solve(1j * sea.omega_e(lm.op.params) * np.eye(5) - (lm.a if a is None else a), b)
 
@@ -133,7 +134,6 @@ def wave_run(p: CraftParams, sea, *, settle_periods: int = 30, analysis_periods:
     The model holds while the plenum keeps a volume; a run in which the waves would fill it (V_b below
     5 % of V_n, wave–plenum contact, outside ch. II) stops there and says so in ``status``.
     """
-    import dataclasses
     for name, v in (("settle_periods", settle_periods), ("analysis_periods", analysis_periods),
                     ("samples_per_period", samples_per_period), ("ramp_periods", ramp_periods)):
         if int(v) != v or v < 1:
@@ -161,7 +161,6 @@ def wave_run(p: CraftParams, sea, *, settle_periods: int = 30, analysis_periods:
         raise RuntimeError(f"non-linear integration in waves failed: {sol.message}")
     else:
         status = "ok"
-    from . import contact
     gap = np.array([contact.wave_terms(p, xi[0] + p.zs_ft, xi[2], sea, ti)[2] for ti, xi in zip(sol.t, sol.y.T)])
     return WaveRun(op=op, omega_e=we, time_s=sol.t, state=sol.y, pbbar_lbf_ft2=forces.pressure(p, sol.y),
                    gap_area_ft2=gap, window=sol.t >= settle_periods * period - 1e-9, status=status)
@@ -189,7 +188,6 @@ def wave_point(p: CraftParams, amplitude_ft: float, omega_e: float, settle_perio
     """One run of the non-linear model in regular ahead seas, reduced to its spectral lines: the forced
     pitch amplitude at ω_e and its sub- and super-harmonics (harmonic fit), and what is left — the
     self-excited part — by its dominant frequency and amplitude (√2 × rms)."""
-    from . import contact, waves
     wi = float(waves.incident_frequencies(p, omega_e, p.speed_kts, 180.0)[0])
     run = wave_run(p, contact.RegularWave(amplitude_ft, wi, 180.0), settle_periods=settle_periods,
                    analysis_periods=analysis_periods, samples_per_period=samples_per_period)

@@ -110,11 +110,12 @@ def _solve_root(p: CraftParams, pbbar: float):
             x = _newton(fun, sol.x)
         except np.linalg.LinAlgError:
             continue
-        norm = np.abs(fun(x)).max()
         if not (np.all(np.isfinite(x)) and 0 < x[0] < 10 * p.zs_ft and abs(x[1]) < 0.5):
             continue                          # wandered off: no draft or pitch the model means
-        if np.all(np.isfinite(x)) and _physical(p, x) and abs(fun(x)[0]) < FORCE_TOL_LBF and abs(fun(x)[1]) < MOMENT_TOL_FT_LBF:
+        r = np.abs(fun(x))
+        if _physical(p, x) and r[0] < FORCE_TOL_LBF and r[1] < MOMENT_TOL_FT_LBF:
             return x, n
+        norm = r.max()
         if norm < best_norm:
             best, best_norm = x, norm
     return best, n
