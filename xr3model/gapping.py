@@ -53,12 +53,11 @@ def gap_describing_function(amplitude, bias):
     """(N_1, ḡ) of g = max(0, −r) for r = bias + a sin ψ, in closed form (module docstring)."""
     a = np.asarray(amplitude, dtype=float)
     r0 = np.asarray(bias, dtype=float)
-    beta = np.arcsin(np.clip(r0 / a, -1.0, 1.0))
-    n1 = (beta - np.pi / 2 + np.sin(beta) * np.cos(beta)) / np.pi
-    mean = (a * np.cos(beta) - r0 * (np.pi / 2 - beta)) / np.pi
-    # exactly 0 when the bias exceeds the swing (never a gap), exactly the line when it always gaps
-    n1 = np.where(r0 >= a, 0.0, np.where(r0 <= -a, -1.0, n1))
-    mean = np.where(r0 >= a, 0.0, np.where(r0 <= -a, -r0, mean))
+    s = np.minimum(np.maximum(r0 / a, -1.0), 1.0)              # sin β
+    beta, c = np.arcsin(s), np.sqrt(1.0 - s * s)
+    # at s = ±1 these are exactly 0 (the bias exceeds the swing: never a gap) and −1, −r_0 (always a gap)
+    n1 = (beta - np.pi / 2 + s * c) / np.pi
+    mean = (a * c - r0 * (np.pi / 2 - beta)) / np.pi
     return n1, mean
 
 
@@ -76,6 +75,7 @@ class Elements:
     b_g: np.ndarray              # ẋ gains per foot of gap
     c_v: np.ndarray              # (2, 5): V̄1, V̄2 = c_v · δx (II-26, II-27)
     d_force: np.ndarray          # (2, 5): ẋ per unit of the damping DF × V̄ at each end
+    static_gain: float           # G(0) = −c_r A⁻¹ b_g: the static change of immersion per foot of mean gap
 
 
 def elements(lm: LinearModel) -> Elements:
@@ -98,7 +98,8 @@ def elements(lm: LinearModel) -> Elements:
     d_force = np.zeros((2, 5))
     d_force[0, _ZD], d_force[0, _OM] = -c1 / p.mass_slug, (2 / 3) * fwd * c1 / p.iyy_slug_ft2     # (II-38)
     d_force[1, _ZD], d_force[1, _OM] = -c2 / p.mass_slug, -(2 / 3) * aft * c2 / p.iyy_slug_ft2    # (II-39)
-    return Elements(r0_ft=float(bow), c_r=c_r, b_g=b_g, c_v=c_v, d_force=d_force)
+    return Elements(r0_ft=float(bow), c_r=c_r, b_g=b_g, c_v=c_v, d_force=d_force,
+                    static_gain=float(-c_r @ np.linalg.solve(lm.a, b_g)))
 
 
 @dataclass(frozen=True)
@@ -116,10 +117,9 @@ class QuasiLinear:
     velocity_amplitudes_ft_s: np.ndarray
 
 
-def _self_consistent_bias(lm: LinearModel, el: Elements, a: float) -> tuple[float, float, float]:
-    """r_0 = r_trim + G(0) ḡ(a, r_0), with G(0) = −c_r A⁻¹ b_g the static change of immersion per foot
-    of mean gap; returns (r_0, N_1, ḡ)."""
-    g0 = float(-el.c_r @ np.linalg.solve(lm.a, el.b_g))
+def _self_consistent_bias(el: Elements, a: float) -> tuple[float, float, float]:
+    """r_0 = r_trim + G(0) ḡ(a, r_0) (G(0): ``el.static_gain``); returns (r_0, N_1, ḡ)."""
+    g0 = el.static_gain
     fun = lambda r0: r0 - el.r0_ft - g0 * float(gap_describing_function(a, r0)[1])
     span = (abs(el.r0_ft) + a) * (2 + abs(g0))
     r0 = brentq(fun, el.r0_ft - span, el.r0_ft + span)
@@ -140,7 +140,7 @@ def quasi_linear(lm: LinearModel, theta_amplitude_rad: float, iterations: int = 
         v = v * theta_amplitude_rad / abs(v[_TH])
         a = float(abs(el.c_r @ v))
         b = np.abs(el.c_v @ v)
-        r0, n1, mean = _self_consistent_bias(lm, el, a) if a > 0 else (el.r0_ft, 0.0, 0.0)
+        r0, n1, mean = _self_consistent_bias(el, a) if a > 0 else (el.r0_ft, 0.0, 0.0)
         a_eq = lm.a + n1 * np.outer(el.b_g, el.c_r)
         for j in range(2):
             a_eq = a_eq + quadratic_damping_df(b[j]) * np.outer(el.d_force[j], el.c_v[j])
@@ -218,7 +218,7 @@ def forced(lm: LinearModel, forcing: np.ndarray, eta_bow: complex, omega_e: floa
     for _ in range(iterations):
         a = float(abs(el.c_r @ x + eta_bow))
         b = np.abs(el.c_v @ x)
-        r0, n1, _ = _self_consistent_bias(lm, el, a) if a > 0 else (el.r0_ft, 0.0, 0.0)
+        r0, n1, _ = _self_consistent_bias(el, a) if a > 0 else (el.r0_ft, 0.0, 0.0)
         a_eq = lm.a + n1 * np.outer(el.b_g, el.c_r)
         for j in range(2):
             a_eq = a_eq + quadratic_damping_df(b[j]) * np.outer(el.d_force[j], el.c_v[j])
