@@ -20,6 +20,8 @@ residual of a local force that is then small.
 
 from __future__ import annotations
 
+import functools
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -124,7 +126,22 @@ def _float_or_array(v):
 
 
 def stations(p: CraftParams) -> np.ndarray:
-    return np.linspace(-p.length_ft / 2, p.length_ft / 2, STATIONS)
+    return _stations(p.length_ft, p.xcg_ft)[0].copy()
+
+
+@functools.lru_cache(maxsize=64)
+def _stations(length_ft: float, xcg_ft: float):
+    """The hull stations and the trapezoid-rule weights (those of ``np.trapezoid``) of ∫ · dx and
+    ∫ (x − X_cg) · dx over them, computed once per hull: the right-hand side integrates at every step."""
+    x = np.linspace(-length_ft / 2, length_ft / 2, STATIONS)
+    w = np.full(STATIONS, x[1] - x[0])
+    w[[0, -1]] /= 2
+    return x, w, w * (x - xcg_ft)
+
+
+def _along_hull(weights: np.ndarray, f: np.ndarray):
+    """Σ_s weights_s f[s, ...]: a quadrature over the stations (the leading axis) of f."""
+    return (weights @ f.reshape(len(weights), -1)).reshape(f.shape[1:])
 
 
 def local_drafts(p: CraftParams, draft_ft, theta_rad, x_ft):
@@ -140,7 +157,7 @@ def wave_terms(p: CraftParams, draft_ft, theta_rad, sea: RegularWave | None, t_s
     ``theta_rad`` (and ``t_s``, and the fields of a batch ``sea``) may be arrays of a batch of states:
     the hull stations then run along a leading axis and every result has the batch's shape.
     """
-    x = stations(p)
+    x, w, w_arm = _stations(p.length_ft, p.xcg_ft)
     xs = x.reshape(x.shape + (1,) * np.broadcast(draft_ft, theta_rad).ndim)   # stations ahead of the batch axes
     d = local_drafts(p, draft_ft, theta_rad, xs)
     eta = sea.elevation(p, xs, t_s) if sea is not None else np.zeros_like(d)
@@ -148,11 +165,11 @@ def wave_terms(p: CraftParams, draft_ft, theta_rad, sea: RegularWave | None, t_s
     if getattr(sea, "forcing", "seals") == "relative":
         extra = np.zeros_like(extra)             # the hull's own buoyancy sees the wave (forces.loads)
     rgw = p.rho_slug_ft3 * p.g_ft_s2 * p.ws_ft
-    force = -rgw * np.trapezoid(extra, x, axis=0)                         # (V-11, V-12)
-    moment = rgw * np.trapezoid((xs - p.xcg_ft) * extra, x, axis=0)       # (V-13, V-14)
+    force = -rgw * _along_hull(w, extra)                         # (V-11, V-12)
+    moment = rgw * _along_hull(w_arm, extra)                     # (V-13, V-14)
     keel_gap = np.maximum(0.0, -(d + eta))
     bow_gap = np.maximum(0.0, -(d[-1] + eta[-1]))
-    gap_area = p.width_ft * bow_gap + 2 * np.trapezoid(keel_gap, x, axis=0)
+    gap_area = p.width_ft * bow_gap + 2 * _along_hull(w, keel_gap)
     return force, moment, gap_area, eta[-1], eta[0]
 
 

@@ -82,12 +82,17 @@ class Loads:
     @property
     def heave(self):
         """Sum of hull forces, H_pres + H_buoy + H_seal + H_damp + H_plan (II-13 without W)."""
-        return sum(getattr(self, f.name) for f in fields(self) if f.name.startswith("h_"))
+        return sum(getattr(self, name) for name in _HEAVE_TERMS)
 
     @property
     def pitch(self):
         """Sum of hull moments, P_pres + P_buoy + P_seal + P_damp + P_plan (II-32 without M_f0)."""
-        return sum(getattr(self, f.name) for f in fields(self) if f.name.startswith("p_"))
+        return sum(getattr(self, name) for name in _PITCH_TERMS)
+
+
+#: The force and moment fields of :class:`Loads` (read once: the sums run at every right-hand-side call).
+_HEAVE_TERMS = tuple(f.name for f in fields(Loads) if f.name.startswith("h_"))
+_PITCH_TERMS = tuple(f.name for f in fields(Loads) if f.name.startswith("p_"))
 
 
 def seal_loads(p: CraftParams, bow_immersion_ft, stern_immersion_ft, pbbar_lbf_ft2):
