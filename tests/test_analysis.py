@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from xr3model.analysis import (crossing_frequency, dominant_frequency, harmonics, local_extrema, peak_frequency,
+                               self_excited_line,
                                slope_per_octave, zero_crossings)
 
 
@@ -173,6 +174,33 @@ def test_harmonics_recover_sub_and_super_harmonics():
         assert rms == pytest.approx(extra / np.sqrt(2), abs=1e-10)
     mean, amps, rms = harmonics(t, 2.0 * np.sin(w * t) + 0.5, w, orders=(1.0,))
     assert list(amps) == [1.0] and amps[1.0] == pytest.approx(2.0) and mean == pytest.approx(0.5) and rms < 1e-12
+
+
+def test_a_strong_self_excited_line_does_not_leak_into_the_forced_one():
+    """The case of the 20-kt wave runs: a 0.2° forced line at ω_e = 3.894 rad/s and its 2ω_e harmonic, beside a
+    4.4° self-excited line at ω_f = 4.901 rad/s and its 2ω_f harmonic, over 20 encounter periods sampled 24
+    times a period.  ω_f − ω_e is 5.2 resolution steps 2π/T, not a whole number: fitted alone (harmonics) the
+    self-excited line leaks into the forced one by more than half of it (0.14° here; with the self-excited
+    phase, the magnitude it reports wanders from window to window).  Fitted together, with ω_f found
+    from the data, the lines are those of the signal to 1e-6 and ω_f to 1e-7 of itself: the signal is
+    exactly the model fitted, so only the frequency search's tolerance (1e-6 step) limits it."""
+    we, wf = 3.894287, 4.901
+    t = np.arange(20 * 24) * (2 * np.pi / we) / 24
+    forced = 0.2 * np.sin(we * t + 0.4) + 0.03 * np.sin(2 * we * t - 1.0)
+    y = 0.1 + forced + 4.4 * np.sin(wf * t + 2.0) + 0.5 * np.sin(2 * wf * t + 0.7)
+    step = 2 * np.pi / (t[-1] - t[0])
+    assert 5 < (wf - we) / step < 5.5
+    _, plain, _ = harmonics(t, y, we)
+    assert abs(plain[1.0] - 0.2 * np.exp(0.4j)) > 0.1
+    mean, lines, omega_f, rest = self_excited_line(t, y, we)
+    assert omega_f == pytest.approx(wf, rel=1e-7)
+    assert abs(lines[1.0] - 0.2 * np.exp(0.4j)) < 1e-6 and abs(lines[2.0] - 0.03 * np.exp(-1.0j)) < 1e-6
+    assert abs(lines[0.5]) < 1e-6 and abs(lines[3.0]) < 1e-6 and mean == pytest.approx(0.1, abs=1e-6)
+    assert np.max(np.abs(rest - (y - 0.1 - forced))) < 1e-5
+    # ω_f within one step of ω_e cannot be told apart: the plain fit stands
+    near = 0.1 + forced + 4.4 * np.sin((we + 0.5 * step) * t)
+    _, alone, _ = harmonics(t, near, we)
+    assert self_excited_line(t, near, we)[1] == alone
 
 
 # --- dominant frequency -------------------------------------------------------------------------------

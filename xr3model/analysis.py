@@ -91,17 +91,63 @@ def dominant_frequency(time_s, y) -> float:
     return float(np.interp(i, np.arange(len(freq)), freq))
 
 
+def _line_fit(t, y, freqs):
+    """Least-squares y ≈ c + Σ (s_k sin ω_k t + c_k cos ω_k t): the coefficients and the design matrix."""
+    cols = [np.ones_like(t)] + [f(w * t) for w in freqs for f in (np.sin, np.cos)]
+    design = np.column_stack(cols)
+    return np.linalg.lstsq(design, y, rcond=None)[0], design
+
+
+def self_excited_line(time_s, y, omega_e: float, orders=(0.5, 1.0, 2.0, 3.0), free_orders=(1.0, 2.0)):
+    """The harmonics of ω_e in y(t) fitted together with a self-excited line at its own frequency ω_f (and
+    its harmonics ``free_orders``), so that a strong self-excited line does not leak into the forced ones.
+
+    ω_f starts at the :func:`dominant_frequency` of what the plain fit (:func:`harmonics`) leaves and is
+    refined (``scipy.optimize.minimize_scalar``, bounded to ± one resolution step 2π/T of the window) to
+    the least residual of the joint fit.  A self-excited harmonic within one step of a harmonic of ω_e,
+    or of another one already taken, is left out (the two cannot be told apart over the window); when ω_f
+    itself is that close to ω_e, or the rest is below 1e-6 of y's range, the plain fit stands.
+
+    Returns (mean, {n: Y_n} as :func:`harmonics`, ω_f, the series with the fitted harmonics of ω_e removed)."""
+    from scipy.optimize import minimize_scalar
+    t, y = np.asarray(time_s, dtype=float), np.asarray(y, dtype=float)
+    mean, lines, _ = harmonics(t, y, omega_e, orders)
+    rest = y - mean - sum((a * np.exp(1j * n * omega_e * t)).imag for n, a in lines.items())
+    omega_f = dominant_frequency(t, rest)
+    step = 2 * np.pi / (t[-1] - t[0])
+    forced = [n * omega_e for n in orders]
+    if not np.isfinite(omega_f) or abs(omega_f - omega_e) < step or np.ptp(rest) <= 1e-6 * max(np.ptp(y), 1e-300):
+        return mean, lines, omega_f, rest
+
+    def frequencies(w):
+        taken = list(forced)
+        for k in free_orders:
+            if min(abs(k * w - f) for f in taken) >= step:
+                taken.append(k * w)
+        return taken
+
+    def residual(w):
+        coef, design = _line_fit(t, y, frequencies(w))
+        return float(np.sum((y - design @ coef) ** 2))
+
+    omega_f = float(minimize_scalar(residual, bounds=(omega_f - step, omega_f + step), method="bounded",
+                                    options={"xatol": 1e-6 * step}).x)
+    coef, design = _line_fit(t, y, frequencies(omega_f))
+    n = 1 + 2 * len(orders)
+    lines = {o: complex(coef[1 + 2 * i], coef[2 + 2 * i]) for i, o in enumerate(orders)}
+    return float(coef[0]), lines, omega_f, y - design[:, :n] @ coef[:n]
+
+
 def wave_lines(time_s, theta_deg, heave_ft, gap_area_ft2, omega_e: float) -> dict:
     """A run in a regular wave over a window of whole encounter periods, reduced to its spectral lines:
-    the forced pitch amplitude at ω_e and its sub- and super-harmonics (:func:`harmonics`), what is
-    left — the self-excited part — by its amplitude (√2 × rms) and :func:`dominant_frequency`, the
-    heave line at ω_e, and the largest gap area and the fraction of the window with a gap open."""
+    the forced pitch amplitude at ω_e and its sub- and super-harmonics, fitted beside the self-excited
+    line (:func:`self_excited_line`); what is left after the harmonics of ω_e — the self-excited part —
+    by its amplitude (√2 × rms) and frequency; the heave line at ω_e, and the largest gap area and the
+    fraction of the window with a gap open."""
     t, theta = np.asarray(time_s, dtype=float), np.asarray(theta_deg, dtype=float)
     gap = np.asarray(gap_area_ft2, dtype=float)
-    mean, lines, _ = harmonics(t, theta, omega_e)
-    fitted = mean + sum((a * np.exp(1j * n * omega_e * t)).imag for n, a in lines.items())
-    rest = theta - fitted
+    _, lines, omega_f, rest = self_excited_line(t, theta, omega_e)
     _, heave, _ = harmonics(t, heave_ft, omega_e, orders=(1.0,))
     return dict(forced_deg=abs(lines[1.0]), half_deg=abs(lines[0.5]), second_deg=abs(lines[2.0]),
-                free_deg=float(np.sqrt(2) * rest.std()), free_rad_s=dominant_frequency(t, rest),
+                free_deg=float(np.sqrt(2) * rest.std()), free_rad_s=omega_f,
                 heave_ft=abs(heave[1.0]), gap_max_ft2=float(gap.max()), gap_fraction=float(np.mean(gap > 0)))

@@ -45,11 +45,12 @@ small one.  A settled run stops; one that has not settled by ``max_periods`` (ra
 returned with its last window and ``converged = False``.  Calm-water runs (:func:`limit_cycles`) settle
 the same way on the pitch amplitude (max − min)/2 of windows of ``window_s``.
 
-Where a strong self-excited part runs beside a weak forced line (20 and 30 kts off resonance), the
-harmonic fit of ``wave_point``'s reduction leaks the self-excited line into the forced one: over 20
-periods the forced estimate wanders between 0.1 and 0.4° (under a 4.4° cycle) from window to window while
-the self-excited amplitude holds to 0.5 %, so such runs meet the 2 % criterion late, by chance, or
-not at all.  The cure is in the reduction (fit the self-excited line too), not in more periods.
+Where a strong self-excited part runs beside a weak forced line (20 and 30 kts off resonance), a fit of
+the harmonics of ω_e alone leaks the self-excited line into the forced one (by tens of percent, with a
+phase that changes from window to window), so ``analysis.wave_lines`` fits the self-excited line at its
+own frequency together with them (``analysis.self_excited_line``): the forced estimate then holds to
+about 1 % from window to window.  A run starts at trim unless given ``x0`` (``nonlinear_waves.experiment``
+starts runs whose self-excited part is predicted to survive on the calm-water cycle).
 
 The model holds while the plenum keeps a volume: a run whose V_b falls below 5 % of V_n (the wave
 reaches the plenum roof, outside ch. II) is frozen at the step where that happens — the crossing time
@@ -224,8 +225,8 @@ def _check_whole(**values):
 def wave_runs(p: CraftParams, amplitudes_ft, omegas_e, *, analysis_periods: int = 20, samples_per_period: int = 24,
               ramp_periods: int = 10, max_periods: int = 300, rel_change: float = 0.02, floor_deg: float = 0.01,
               tol: float = TOL, method: str = "RK45", stats: dict | None = None,
-              history: list | None = None) -> list[dict]:
-    """Runs of the non-linear model from trim in regular ahead seas (amplitude ``amplitudes_ft[i]``,
+              history: list | None = None, x0=None) -> list[dict]:
+    """Runs of the non-linear model from ``x0`` (a state (5,) for every run, or (5, n); default trim) in regular ahead seas (amplitude ``amplitudes_ft[i]``,
     encounter frequency ``omegas_e[i]``), each ramped in over ``ramp_periods`` and then integrated window
     by window of ``analysis_periods`` encounter periods until it settles (module docstring).
 
@@ -250,7 +251,8 @@ def wave_runs(p: CraftParams, amplitudes_ft, omegas_e, *, analysis_periods: int 
     wi = waves.incident_frequencies(p, we, p.speed_kts, 180.0)[..., 0]
     sea = contact.RegularWave(amps, wi, 180.0, ramp_s=ramp_periods * 2 * np.pi / we)
     n = len(amps)
-    batch = Batch(p, np.repeat(trim(p).state[:, None], n, axis=1), we, sea, method)
+    initial = trim(p).state if x0 is None else np.asarray(x0, dtype=float)
+    batch = Batch(p, np.broadcast_to(initial.reshape(5, -1), (5, n)), we, sea, method)
     if history is not None:
         history[:] = [[] for _ in range(n)]
     h = 2 * np.pi / samples_per_period
@@ -342,16 +344,16 @@ def limit_cycles(p: CraftParams, x0, *, window_s: float = 30.0, sample_s: float 
 
 
 def _wave_job(args):
-    p, amps, omegas, kw = args
+    p, amps, omegas, x0, kw = args
     stats: dict = {}
-    return wave_runs(p, amps, omegas, stats=stats, **kw), stats
+    return wave_runs(p, amps, omegas, stats=stats, x0=x0, **kw), stats
 
 
 def wave_batches(jobs, *, workers: int = 2, **kw) -> tuple[list[list[dict]], dict]:
     """:func:`wave_runs` (keywords ``kw``) of several batches ``jobs`` = [(CraftParams, amplitudes_ft,
-    omegas_e), ...], e.g. one per speed, in ``workers`` processes.  Returns (the runs of each batch, in
-    order; the summed ``evaluations``, ``calls`` and ``steps``)."""
-    args = [(p, a, w, kw) for p, a, w in jobs]
+    omegas_e, x0 or None), ...], e.g. one per speed, in ``workers`` processes.  Returns (the runs of each
+    batch, in order; the summed ``evaluations``, ``calls`` and ``steps``)."""
+    args = [(p, a, w, x0, kw) for p, a, w, x0 in jobs]
     if workers > 1 and len(args) > 1:
         with ProcessPoolExecutor(max_workers=min(workers, len(args))) as pool:
             done = list(pool.map(_wave_job, args))

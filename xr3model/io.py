@@ -54,6 +54,7 @@ ATTRS: dict[str, tuple[str, str]] = {
     "gap_fraction": ("fraction of the analysis window with a gap", "1"),
     "sim_converged": ("1 where the run settled: its pitch lines changed by less than rel_change between two windows", "1"),
     "sim_periods": ("encounter periods the run took before its last analysis window", "1"),
+    "sim_start_cycle": ("1 where the run started on the predicted calm-water cycle, 0 at trim (study setting start)", "1"),
     "lc_sim_converged": ("1 where the simulated calm-water cycle settled (amplitude change below rel_change)", "1"),
     "lc_sim_duration_s": ("length of the simulated calm-water run", "s"),
     "sim_ok": ("1 where the run kept the plenum clear of the water", "1"),

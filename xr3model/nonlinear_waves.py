@@ -22,6 +22,8 @@ from .params import CraftParams
 from .simulate import forced_state
 from .trim import trim
 
+#: Where the wave runs start (:func:`experiment`).
+START = ("predicted", "cycle", "trim")
 SIM_KEYS = ("forced_deg", "half_deg", "second_deg", "free_deg", "free_rad_s", "heave_ft", "gap_max_ft2", "gap_fraction")
 
 
@@ -36,11 +38,12 @@ def pitch_frequency(p: CraftParams) -> float:
     return float({m.name: m for m in linearize(trim(p)).modes()}["pitch"].omega_n_rad_s)
 
 
-def predictions(p: CraftParams, amplitude_ft: float, omega_e: float) -> dict:
-    """Linear (thesis model) and describing-function pitch amplitudes (deg) of the forced line."""
+def predictions(p: CraftParams, amplitude_ft: float, omega_e: float, models=None) -> dict:
+    """Linear (thesis model) and describing-function pitch amplitudes (deg) of the forced line;
+    ``models``: (the linear model, :func:`exact_model`) of ``p`` when the caller has them."""
     wi = float(waves.incident_frequencies(p, omega_e, p.speed_kts, 180.0)[0])
     sea = contact.RegularWave(amplitude_ft, wi, 180.0)
-    lm, ex = linearize(trim(p)), exact_model(p)
+    lm, ex = models or (linearize(trim(p)), exact_model(p))
     linear = forced_state(lm, sea)
     f, eta_bow = gapping.wave_forcing(ex, sea)
     df = gapping.forced(ex, f, eta_bow, omega_e)
@@ -53,41 +56,77 @@ def predictions(p: CraftParams, amplitude_ft: float, omega_e: float) -> dict:
 
 def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, analysis_periods: int = 20,
                samples_per_period: int = 24, max_periods: int = 300, rel_change: float = 0.02,
-               workers: int = 2) -> xr.Dataset:
+               workers: int = 2, start: str = "predicted") -> xr.Dataset:
     """Simulations (``ensemble.wave_runs``: every run of one speed integrated together, each until its
     forced and self-excited pitch lines change by less than ``rel_change`` between two analysis windows,
-    or ``max_periods``) and predictions over (speed_kts, amplitude_ft, omega_factor)."""
+    or ``max_periods``) and predictions over (speed_kts, amplitude_ft, omega_factor).
+
+    ``start`` (:data:`START`): where each run starts.  ``"predicted"`` starts it where the harmonic balance
+    says it ends: on the predicted calm-water cycle (:func:`start_state`) where the forced solution leaves
+    the pitch mode unstable (``df_stable`` = 0: the self-excited part survives the wave), at trim where
+    it is stable (the wave quenches the cycle); ``"cycle"`` starts every run on the cycle wherever the
+    calm-water pitch mode is unstable; ``"trim"`` starts every run at trim, from where a surviving
+    self-excited part grows at the mode's own small rate (at 20 kts from 0.01° to 3° in about 90
+    encounter periods) and a quenched cycle started on decays at its own (at 10 kts by about 17 % every
+    20 periods).  The start decides only how long a run takes to settle: on the default grid every run
+    that settled from two starts settled to the same lines (``benchmarks/nonlinear_waves.py``)."""
+    if start not in START:
+        raise ValueError(f"start={start!r}: valid are {', '.join(START)}")
     speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))
     if np.any(amps <= 0) or np.any(factors <= 0):
         raise ValueError("amplitudes_ft and omega_factors must be > 0")
     params = {s: base.replace(speed_kts=float(s)) for s in speeds}
     wp = {s: pitch_frequency(params[s]) for s in speeds}
     a, f = (g.ravel() for g in np.meshgrid(amps, factors, indexing="ij"))
-    jobs = [(params[s], a, f * wp[s]) for s in speeds]
-    batches, _ = ensemble.wave_batches(jobs, workers=workers, analysis_periods=analysis_periods,
-                                       samples_per_period=samples_per_period, max_periods=max_periods,
-                                       rel_change=rel_change)
     shape = (len(speeds), len(amps), len(factors))
     data = {k: np.full(shape, np.nan) for k in SIM_KEYS + ("linear_deg", "df_deg", "df_high_deg", "df_gap_input_ft")}
     data.update(df_stable=np.zeros(shape, np.int8), df_converged=np.zeros(shape, np.int8),
                 sim_ok=np.zeros(shape, np.int8), sim_converged=np.zeros(shape, np.int8),
-                sim_periods=np.zeros(shape, np.int32))
-    omega_e = np.zeros(shape)
-    for i, (s, runs) in enumerate(zip(speeds, batches)):
+                sim_periods=np.zeros(shape, np.int32), sim_start_cycle=np.zeros(shape, np.int8))
+    omega_e = np.stack([np.reshape(f * wp[s], shape[1:]) for s in speeds])
+    jobs = []
+    for i, s in enumerate(speeds):
+        models = linearize(trim(params[s])), exact_model(params[s])
+        for j in range(len(a)):
+            idx = (i,) + np.unravel_index(j, shape[1:])
+            for k, v in predictions(params[s], float(a[j]), float(omega_e[idx]), models).items():
+                data[k][idx] = v
+        cycle = start_state(params[s]) if start != "trim" else None
+        on = np.zeros(len(a), bool) if cycle is None else \
+            np.ones(len(a), bool) if start == "cycle" else data["df_stable"][i].ravel() == 0
+        data["sim_start_cycle"][i] = on.reshape(shape[1:])
+        at_trim = trim(params[s]).state[:, None]
+        x0 = np.where(on, cycle[:, None], at_trim) if on.any() else at_trim
+        jobs.append((params[s], a, f * wp[s], x0))
+    batches, _ = ensemble.wave_batches(jobs, workers=workers, analysis_periods=analysis_periods,
+                                       samples_per_period=samples_per_period, max_periods=max_periods,
+                                       rel_change=rel_change)
+    for i, runs in enumerate(batches):
         for j, sim in enumerate(runs):
             idx = (i,) + np.unravel_index(j, shape[1:])
-            omega_e[idx] = f[j] * wp[s]
             data["sim_ok"][idx] = int(sim["status"] == "ok")
             data["sim_converged"][idx] = int(sim["converged"])
             data["sim_periods"][idx] = sim["periods"]
             for k in SIM_KEYS:
                 data[k][idx] = sim.get(k, np.nan)
-            for k, v in predictions(params[s], float(a[j]), float(omega_e[idx])).items():
-                data[k][idx] = v
     dims = ("speed_kts", "amplitude_ft", "omega_factor")
     return xr.Dataset({k: (dims, v) for k, v in data.items()},
                       coords={"speed_kts": speeds, "amplitude_ft": amps, "omega_factor": factors,
                               "omega_e": (dims, omega_e), "omega_p_rad_s": ("speed_kts", [wp[s] for s in speeds])})
+
+
+def on_cycle(ex, c: gapping.LimitCycle) -> np.ndarray:
+    """A state on the predicted cycle ``c`` of the exact linearisation ``ex``: trim plus the imaginary
+    part of the cycle's mode shape (one phase of it)."""
+    return ex.op.state + c.state.mode.imag
+
+
+def start_state(p: CraftParams) -> np.ndarray | None:
+    """Where a wave run of ``p`` starts: on the predicted calm-water cycle (:func:`on_cycle`, where
+    :func:`calm_water` starts too), or None where the linear pitch mode is stable (trim is then the start)."""
+    ex = exact_model(p)
+    c = stable_cycle(ex)
+    return None if c is None else on_cycle(ex, c)
 
 
 def df_curves(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors) -> xr.Dataset:
@@ -98,10 +137,10 @@ def df_curves(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors) -> xr
     stable = np.zeros(out["curve_df_deg"].shape, np.int8)
     for i, s in enumerate(speeds):
         p = base.replace(speed_kts=float(s))
-        wp = pitch_frequency(p)
+        wp, models = pitch_frequency(p), (linearize(trim(p)), exact_model(p))
         for j, a in enumerate(amps):
             for k, f in enumerate(factors):
-                pr = predictions(p, float(a), float(f * wp))
+                pr = predictions(p, float(a), float(f * wp), models)
                 out["curve_linear_deg"][i, j, k], out["curve_df_deg"][i, j, k] = pr["linear_deg"], pr["df_deg"]
                 out["curve_df_high_deg"][i, j, k] = pr["df_high_deg"]
                 stable[i, j, k] = pr["df_stable"]
@@ -145,7 +184,7 @@ def calm_water(base: CraftParams, speeds_kts, window_s: float = 30.0, max_s: flo
             continue
         out["lc_pred_deg"][i], out["lc_pred_rad_s"][i] = np.degrees(c.theta_amplitude_rad), c.omega_rad_s
         out["lc_pred_gap_input_ft"][i], out["lc_pred_bias_ft"][i] = c.state.gap_input_amplitude_ft, c.state.bias_ft
-        sim = ensemble.limit_cycles(p, ex.op.state + c.state.mode.imag, window_s=window_s, max_s=max_s,
+        sim = ensemble.limit_cycles(p, on_cycle(ex, c), window_s=window_s, max_s=max_s,
                                     rel_change=rel_change)[0]
         if sim["status"] == "ok":
             out["lc_sim_deg"][i], out["lc_sim_rad_s"][i] = sim["amplitude_deg"], sim["omega_rad_s"]

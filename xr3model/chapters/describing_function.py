@@ -26,7 +26,7 @@ class Settings(StudySettings):
                                   lo=0.0, hi=10.0, lo_open=True, increasing=True)
     analysis_periods: int = setting(20, "1", "whole encounter periods of each analysis window", lo=1, hi=100000,
                                     integer=True)
-    max_periods: int = setting(100, "1", "encounter periods a wave run may take to settle before it is "
+    max_periods: int = setting(200, "1", "encounter periods a wave run may take to settle before it is "
                                "reported not converged (the wave is ramped in over 10)", lo=50, hi=100000, integer=True)
     rel_change: float = setting(0.02, "1", "a run has settled when its forced and self-excited pitch lines change "
                                 "by less than this fraction between two windows", lo=0.0, hi=0.5, lo_open=True)
@@ -35,6 +35,9 @@ class Settings(StudySettings):
     lc_window_s: float = setting(30.0, "s", "calm-water analysis window of each limit cycle", lo=1.0, hi=10000.0)
     lc_max_s: float = setting(300.0, "s", "longest calm-water run before a cycle is reported not converged",
                               lo=2.0, hi=100000.0)
+    start: str = setting("predicted", "", "where the wave runs start: on the calm-water cycle where the harmonic "
+                         "balance predicts the self-excited part survives the wave and else at trim (predicted), "
+                         "on the cycle wherever there is one (cycle), or at trim", choices=nonlinear_waves.START)
     workers: int = setting(2, "1", "worker processes for the wave runs", lo=1, hi=256, integer=True)
 
     def check(self):
@@ -66,7 +69,8 @@ def run(p: CraftParams, s: Settings) -> xr.Dataset:
                                       rel_change=s.rel_change)
     runs = nonlinear_waves.experiment(p, s.speeds_kts, s.amplitudes_ft, s.omega_factors,
                                       analysis_periods=s.analysis_periods, samples_per_period=s.samples_per_period,
-                                      max_periods=s.max_periods, rel_change=s.rel_change, workers=s.workers)
+                                      max_periods=s.max_periods, rel_change=s.rel_change, workers=s.workers,
+                                      start=s.start)
     curves = nonlinear_waves.df_curves(p, s.speeds_kts, s.amplitudes_ft, np.geomspace(0.6, 1.6, s.curve_points))
     return finish(xr.merge([element, calm, runs, curves]), "describing_function", p, s)
 
@@ -83,7 +87,7 @@ def cycle_table(ds: xr.Dataset) -> pd.DataFrame:
 def run_table(ds: xr.Dataset) -> pd.DataFrame:
     """One row per wave run: encounter frequency, simulated lines, predictions, gapping."""
     cols = ["omega_e", "forced_deg", "linear_deg", "df_deg", "df_stable", "free_deg", "free_rad_s", "half_deg",
-            "second_deg", "gap_fraction", "sim_ok", "sim_converged", "sim_periods"]
+            "second_deg", "gap_fraction", "sim_ok", "sim_converged", "sim_periods", "sim_start_cycle"]
     return ds[cols].to_dataframe().reset_index()[["speed_kts", "amplitude_ft", "omega_factor"] + cols].drop_duplicates()
 
 
