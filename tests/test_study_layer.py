@@ -234,3 +234,40 @@ def test_an_unwritable_results_folder_is_one_line_before_running(tmp_path):
 def test_the_claims_page_without_inputs_says_what_to_do(tmp_path):
     with pytest.raises(FileNotFoundError, match="run the studies first"):
         study.run("claims", {"results_dir": str(tmp_path)})
+
+
+_MAIN_JOB = """
+import json, sys
+from xr3model import runner
+runner.available = lambda: ["wavelength_nulls", "bode_following"]
+done = runner.run_all(log=lambda line: None, jobs=int(sys.argv[1]))
+print(json.dumps({name: how for name, how, _ in done}))
+"""
+
+
+def test_the_main_job_reruns_exactly_the_studies_whose_inputs_changed(tmp_path):
+    """``xr3 all``'s loop on two cheap studies in a scratch checkout (XR3_ROOT): both run (two at a time),
+    then both are reused, then a changed notebook reruns that study alone."""
+    import shutil
+
+    import nbformat
+    root = tmp_path / "root"
+    (root / "studies").mkdir(parents=True)
+    for name in ("wavelength_nulls", "bode_following"):
+        shutil.copy(ROOT / "studies" / f"{name}.ipynb", root / "studies")
+    env = {**os.environ, "XR3_ROOT": str(root), "XR3_CHAPTERS": str(tmp_path / "chapters"),
+           "XR3_RESULTS": str(tmp_path / "results")}
+
+    def main_job(jobs=2):
+        out = subprocess.run([sys.executable, "-c", _MAIN_JOB, str(jobs)], env=env, capture_output=True, text=True,
+                             cwd=tmp_path)
+        assert out.returncode == 0, out.stderr[-3000:]
+        return __import__("json").loads(out.stdout.splitlines()[-1])
+
+    assert main_job() == {"wavelength_nulls": "ran", "bode_following": "ran"}
+    assert main_job() == {"wavelength_nulls": "reused", "bode_following": "reused"}
+    path = root / "studies" / "bode_following.ipynb"
+    nb = nbformat.read(path, as_version=4)
+    nb.cells.append(nbformat.v4.new_markdown_cell("A sentence added to the prose."))
+    nbformat.write(nb, path)
+    assert main_job(jobs=1) == {"wavelength_nulls": "reused", "bode_following": "ran"}

@@ -118,8 +118,12 @@ def _sweep(args) -> int:
 
 def _golden(args) -> int:
     import tempfile
+    valid = [s for s in runner.golden_parameters() if s not in runner.GATHERING]
+    unknown = [n for n in args.names if n not in valid]
+    if unknown:
+        raise runner.StudyError(f"no golden dataset for {unknown[0]!r}: valid are {', '.join(valid)}")
     with tempfile.TemporaryDirectory(prefix="xr3-golden-") as tmp:
-        for path in runner.regenerate_golden(Path(tmp)):
+        for path in runner.regenerate_golden(Path(tmp), args.names):
             print(f"golden: {path}")
     return 0
 
@@ -144,8 +148,18 @@ def _book(args) -> int:
     return 0
 
 
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"--jobs={text!r} must be a whole number >= 1")
+    return value
+
+
 def _all(args) -> int:
-    runner.run_all(force=args.force)
+    runner.run_all(force=args.force, jobs=args.jobs)
     return _book(args)
 
 
@@ -187,10 +201,13 @@ def parser() -> argparse.ArgumentParser:
                    "alternative reading and store xr3model/data/claims_sensitivity.csv")
     c.set_defaults(func=_claims)
     sub.add_parser("book", help="build the book from the executed studies").set_defaults(func=_book)
-    sub.add_parser("golden", help="regenerate tests/golden from the golden parameters (on purpose)").set_defaults(
-        func=_golden)
+    g = sub.add_parser("golden", help="regenerate tests/golden from the golden parameters (on purpose)")
+    g.add_argument("names", nargs="*", metavar="NAME", help="only these studies' datasets (the verdicts are always rewritten)")
+    g.set_defaults(func=_golden)
     a = sub.add_parser("all", help="every study with the thesis defaults (those whose inputs changed), then the book")
     a.add_argument("--force", action="store_true", help="rerun every study, changed or not")
+    a.add_argument("--jobs", type=_positive_int, default=2, metavar="N",
+                   help="studies run at the same time (default 2, one per core of the machine it was timed on)")
     a.set_defaults(func=_all)
     return top
 

@@ -254,26 +254,71 @@ def is_current(study: str, chapter: Path) -> bool:
     return meta.get("inputs_sha256") == now and stored_digest(dataset) == now
 
 
-def run_all(force: bool = False, log=print) -> list[tuple[str, str, float]]:
-    """Every study with the thesis defaults, skipping those whose chapter and dataset are current
-    (unless ``force``); one line per study (its time, run or reused) and a total.  Returns
-    (study, "ran" | "reused", seconds) per study."""
+#: Studies started first by :func:`run_all` when no earlier run of theirs says how long they take: the
+#: describing-function chapter's non-linear runs are several times longer than any other study.
+LONGEST = ("describing_function",)
+
+
+def _last_duration(study: str) -> float:
+    """Seconds the last run of ``study`` took (papermill's record in its chapter), or None."""
+    import nbformat
+    try:
+        return float(nbformat.read(CHAPTERS / f"{study}.ipynb", as_version=4).metadata["papermill"]["duration"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def _timed(study: str) -> tuple[str, float]:
     import time
-    done = []
+    t0 = time.perf_counter()
+    run(study)
+    return study, time.perf_counter() - t0
+
+
+def run_all(force: bool = False, log=print, jobs: int = 2) -> list[tuple[str, str, float]]:
+    """Every study with the thesis defaults, skipping those whose chapter and dataset are current
+    (unless ``force``): the chapters ``jobs`` at a time in worker processes (the longest first, by their
+    last run's time), then the gathering pages the same way; one line per study (its time, run or
+    reused) and a total.  Returns (study, "ran" | "reused", seconds) per study, in book order."""
+    import time
+    from concurrent.futures import as_completed
+    from .workers import pool
     start = time.perf_counter()
-    for name in available():
-        t0 = time.perf_counter()
-        chapter = CHAPTERS / f"{name}.ipynb"
-        if not force and is_current(name, chapter):
-            done.append((name, "reused", time.perf_counter() - t0))
-            log(f"{name:22s} reused (inputs unchanged)")
-            continue
-        run(name)
-        done.append((name, "ran", time.perf_counter() - t0))
-        log(f"{name:22s} ran in {done[-1][2]:6.1f} s")
-    ran = sum(1 for d in done if d[1] == "ran")
-    log(f"{'all studies':22s} {ran} ran, {len(done) - ran} reused, {time.perf_counter() - start:.1f} s")
-    return done
+    done = {}
+
+    def record(name, seconds):
+        done[name] = ("ran", seconds)
+        log(f"{name:22s} ran in {seconds:6.1f} s")
+
+    def stale(name):
+        if force or not is_current(name, CHAPTERS / f"{name}.ipynb"):
+            return True
+        done[name] = ("reused", 0.0)
+        log(f"{name:22s} reused (inputs unchanged)")
+        return False
+
+    def run_many(names):
+        names = sorted(names, key=lambda s: -(_last_duration(s) or (1e9 if s in LONGEST else 0.0)))
+        if jobs == 1 or len(names) < 2:
+            for name in names:
+                record(*_timed(name))
+            return
+        with pool(min(jobs, len(names))) as workers:
+            futures = [workers.submit(_timed, s) for s in names]
+            try:
+                for fut in as_completed(futures):
+                    record(*fut.result())
+            except BaseException:
+                for f in futures:
+                    f.cancel()
+                raise
+
+    run_many([s for s in available() if s not in GATHERING and stale(s)])
+    run_many([s for s in available() if s in GATHERING and stale(s)])
+    ran = sum(1 for how, _ in done.values() if how == "ran")
+    log(f"{'all studies':22s} {ran} ran, {len(done) - ran} reused, {time.perf_counter() - start:.1f} s "
+        f"({jobs} at a time)")
+    return [(s, *done[s]) for s in available() if s in done]
 
 
 #: Relative tolerance of the golden comparison: 1e-7 where the computation is algebra and root finding,
@@ -294,16 +339,18 @@ def compare_golden(ds, golden, study: str) -> None:
             xr.testing.assert_equal(ds[v], golden[v])
 
 
-def regenerate_golden(work: Path) -> list[Path]:
-    """Run every study with the golden parameters in ``work`` and copy their datasets into tests/golden,
-    with the claims' verdicts at those parameters (claims_status.csv, claims_reproduced.txt)."""
+def regenerate_golden(work: Path, studies=None) -> list[Path]:
+    """Run every study (or those named in ``studies``) with the golden parameters in ``work`` and copy
+    their datasets into tests/golden, then the claims' verdicts on the golden datasets
+    (claims_status.csv, claims_reproduced.txt)."""
     from . import claims
     from .io import write_netcdf, open_dataset
     results = work / "results"
     written = []
-    for study, params in golden_parameters().items():
+    chosen = golden_parameters() if not studies else {s: golden_parameters()[s] for s in studies}
+    for study, params in chosen.items():
         run(study, params, output=work / "chapters" / f"{study}.ipynb", results_dir=results)
-    for study in [s for s in golden_parameters() if s not in GATHERING]:
+    for study in [s for s in chosen if s not in GATHERING]:
         ds = open_dataset(results / f"{study}.nc")
         for key in VOLATILE_ATTRS:
             ds.attrs.pop(key, None)

@@ -19,25 +19,20 @@ scheduler address (an unreachable one is a one-line error after ``connect_timeou
 from __future__ import annotations
 
 import ast
-import ctypes
 import itertools
-import multiprocessing
 import os
 import re
 import shlex
 import shutil
-import signal
-import sys
 import tempfile
-import threading
-import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from . import digest, io, runner
+from .workers import pool as local_workers
 
 
 def _is_int(text: str) -> bool:
@@ -169,8 +164,7 @@ def sweep(study: str, settings: dict, *, out_dir: Path | None = None, workers: i
                 fut.result()
                 bar.update(1)
     elif workers > 1 and len(args) > 1:
-        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(_START_METHOD),
-                                 initializer=_die_with_parent, initargs=(os.getpid(),)) as pool:
+        with local_workers(workers) as pool:
             for fut in as_completed([pool.submit(_run_point, *a) for a in args]):
                 fut.result()
                 bar.update(1)
@@ -239,33 +233,6 @@ def _connect(scheduler: str, timeout: float):
     finally:
         for lg, level in zip(quiet, levels):
             lg.setLevel(level)
-
-
-#: How workers start: forked on Linux (no second import of the package; the worker's parent is the sweep,
-#: which PR_SET_PDEATHSIG needs, and a forkserver would not give), spawned elsewhere.
-_START_METHOD = "fork" if sys.platform.startswith("linux") else "spawn"
-
-
-def _die_with_parent(parent: int) -> None:
-    """Worker initializer: the worker dies with the sweep process, even a SIGKILLed one (Linux: the
-    kernel sends it SIGKILL; elsewhere a thread watches the parent).  Its papermill kernel, a child of the
-    worker, polls its own parent (ipykernel's ParentPollerUnix, JPY_PARENT_PID) and exits within a second."""
-    if sys.platform.startswith("linux"):
-        try:
-            libc = ctypes.CDLL(None, use_errno=True)
-            if libc.prctl(1, signal.SIGKILL, 0, 0, 0) == 0:          # PR_SET_PDEATHSIG
-                if os.getppid() != parent:                            # the parent died before prctl
-                    os._exit(1)
-                return
-        except (OSError, AttributeError):
-            pass
-    threading.Thread(target=_watch_parent, args=(parent,), daemon=True, name="xr3-parent-watch").start()
-
-
-def _watch_parent(parent: int) -> None:
-    while os.getppid() == parent:
-        time.sleep(0.5)
-    os._exit(1)
 
 
 def _bar(total: int, done: int, study: str, progress: bool):
