@@ -11,8 +11,13 @@ Prints, from one run (ratios, not absolute times, are what compare across machin
    ``simulate.wave_point``'s.  Today's path is timed on three runs (one per speed) of 30 settle + 20
    analysed periods and extrapolated linearly — per period, per run, over two workers — to the grid;
    the largest differences of the forced and self-excited pitch amplitudes on those three runs;
-3. the same grid run to convergence (2 % with a 0.01 deg floor between successive 20-period
-   windows), end to end: wall time, how many runs converged and after how many settle periods.
+3. the chapter's wave runs at its defaults (``nonlinear_waves.experiment``: each run started where the
+   harmonic balance says it ends, run until its lines change by less than 2 % (0.01 deg floor) between
+   successive 20-period windows, at most 200 periods), end to end with the predictions: wall time, how
+   many runs settled and after how many periods;
+4. the same grid with every run started at trim (at most 400 periods): how many settled, and the largest
+   relative difference of the forced and self-excited lines between the two starts where both settled
+   (the start must decide only how long a run takes, not where it ends).
 Two worker processes (the machine's 2 cores), BLAS threads pinned to 1.
 """
 
@@ -29,7 +34,8 @@ import numpy as np  # noqa: E402
 
 from xr3model import CraftParams, contact, forces, trim, waves  # noqa: E402
 from xr3model.ensemble import TOL, wave_batches  # noqa: E402
-from xr3model.nonlinear_waves import pitch_frequency  # noqa: E402
+from xr3model.chapters.describing_function import Settings  # noqa: E402
+from xr3model.nonlinear_waves import experiment, pitch_frequency  # noqa: E402
 from xr3model.simulate import wave_point  # noqa: E402
 
 SPEEDS, AMPLITUDES, FACTORS = (10.0, 20.0, 30.0), (0.05, 0.1, 0.2, 0.3), (0.8, 1.0, 1.25)
@@ -74,7 +80,7 @@ def jobs():
         p = CraftParams(speed_kts=s)
         wp = pitch_frequency(p)
         grid = list(itertools.product(AMPLITUDES, FACTORS))
-        out.append((p, [a for a, _ in grid], [f * wp for _, f in grid]))
+        out.append((p, [a for a, _ in grid], [f * wp for _, f in grid], None))
     return out
 
 
@@ -90,7 +96,7 @@ def fixed_length(grid_jobs):
     with ProcessPoolExecutor(max_workers=WORKERS) as pool:
         today = list(pool.map(_today, SUBSET))
     params = [CraftParams(speed_kts=s) for s, _, _ in SUBSET]
-    subset_jobs = [(p, [a], [f * pitch_frequency(p)]) for p, (_, a, f) in zip(params, SUBSET)]
+    subset_jobs = [(p, [a], [f * pitch_frequency(p)], None) for p, (_, a, f) in zip(params, SUBSET)]
     ours, _ = wave_batches(subset_jobs, workers=WORKERS, max_periods=SUBSET_SETTLE + ANALYSIS, **NEVER)
     d_forced = max(abs(o[0]["forced_deg"] - r["forced_deg"]) for o, (r, _) in zip(ours, today))
     d_free = max(abs(o[0]["free_deg"] - r["free_deg"]) for o, (r, _) in zip(ours, today))
@@ -113,26 +119,49 @@ def fixed_length(grid_jobs):
           f" max relative {rel:.2e}")
 
 
-def converged(grid_jobs):
+def _experiment(start, max_periods):
+    d = Settings()
     t = time.perf_counter()
-    res, stats = wave_batches(grid_jobs, workers=WORKERS)
-    wall = time.perf_counter() - t
-    runs = [r for batch in res for r in batch]
-    ok = [r for r in runs if r["converged"]]
-    print(f"3. default grid to convergence (2 %, 0.01 deg floor, windows of {ANALYSIS} periods), {WORKERS} workers")
-    print(f"   wall time                      {wall:8.1f} s   ({stats['steps']} steps, {stats['calls']} calls)")
-    print(f"   converged                      {len(ok):8d} of {len(runs)}")
-    for s, batch in zip(SPEEDS, res):
-        print(f"   {s:4.0f} kts settle periods        " + " ".join(
-            f"{r['periods']}{'' if r['converged'] else '*'}" for r in batch))
-    print("   (* not converged by max_periods; grid order amplitude-major, factors 0.8, 1, 1.25)")
+    ds = experiment(CraftParams(), d.speeds_kts, d.amplitudes_ft, d.omega_factors, analysis_periods=d.analysis_periods,
+                    samples_per_period=d.samples_per_period, max_periods=max_periods, rel_change=d.rel_change,
+                    workers=WORKERS, start=start)
+    return ds, time.perf_counter() - t
+
+
+def converged():
+    d = Settings()
+    ds, wall = _experiment(d.start, d.max_periods)
+    print(f"3. the chapter's wave runs at its defaults (start {d.start!r}, {d.rel_change:g} between windows of "
+          f"{d.analysis_periods} periods, at most {d.max_periods}), {WORKERS} workers")
+    print(f"   wall time, predictions included {wall:7.1f} s")
+    print(f"   settled                        {int(ds.sim_converged.sum()):8d} of {ds.sim_converged.size}"
+          f"   ({int(ds.sim_start_cycle.sum())} started on the calm-water cycle)")
+    for s in ds.speed_kts.values:
+        r = ds.sel(speed_kts=s)
+        print(f"   {s:4.0f} kts periods before the last window " + " ".join(
+            f"{p}{'' if c else '*'}" for p, c in zip(r.sim_periods.values.ravel(), r.sim_converged.values.ravel())))
+    print("   (* not settled by max_periods; grid order amplitude-major, factors 0.8, 1, 1.25)")
+    return ds
+
+
+def two_starts(ds):
+    trimmed, wall = _experiment("trim", 400)
+    both = (ds.sim_converged == 1) & (trimmed.sim_converged == 1)
+    print(f"4. every run started at trim instead (at most 400 periods): {wall:.1f} s, "
+          f"{int(trimmed.sim_converged.sum())} of {trimmed.sim_converged.size} settled")
+    for k in ("forced_deg", "free_deg"):
+        # relative to the larger of the forced and self-excited lines: a vanishing line has no relative error
+        scale = np.maximum(ds.forced_deg, ds.free_deg)
+        rel = (abs(ds[k] - trimmed[k]) / scale).where(both)
+        print(f"   {k:10s} largest difference {float(rel.max()):.2%} of the run's larger line "
+              f"(over the {int(both.sum())} runs settled from both starts)")
 
 
 def main():
     throughput()
     grid_jobs = jobs()
     fixed_length(grid_jobs)
-    converged(grid_jobs)
+    two_starts(converged())
 
 
 if __name__ == "__main__":
