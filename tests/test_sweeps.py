@@ -197,19 +197,20 @@ def _cmdline(pid: int) -> str:
 
 
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
-def test_a_killed_sweep_takes_its_workers_and_kernels_with_it(tmp_path):
+def test_a_killed_sweep_takes_its_workers_with_it(tmp_path):
     proc = subprocess.Popen([str(BIN / "xr3"), "sweep", "time_validation", "-p", "speed_kts", "10,20", "-p", "t_end_s",
-                             "3", "--workers", "2", "--out", str(tmp_path)],
+                             "300", "--workers", "2", "--out", str(tmp_path)],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     family: dict[int, str] = {}
     try:
         deadline = time.monotonic() + 90
-        while time.monotonic() < deadline and proc.poll() is None:             # both points' kernels running
+        while time.monotonic() < deadline and proc.poll() is None:             # both points' workers running
             family.update(_descendants(proc.pid))
-            if sum("ipykernel" in _cmdline(p) for p in family) >= 2:
+            if len(family) >= 2:
                 break
             time.sleep(0.2)
-        assert sum("ipykernel" in _cmdline(p) for p in family) >= 2, "the sweep never ran two kernels"
+        assert len(family) >= 2, "the sweep never started two workers"
+        assert proc.poll() is None, "the sweep finished before it could be killed"
         proc.kill()
         proc.wait()
         deadline = time.monotonic() + 8

@@ -2,7 +2,8 @@
 
 ``xr3 sweep STUDY -p speed_kts 10,20,30 -p weight_lbf 6000:7000:5`` runs the study once per point of
 the grid (``a,b,c`` lists values, ``start:stop:n`` is n values from start to stop inclusive; a single
-value is held fixed), each in its own papermill run, and combines the points' datasets along the swept
+value is held fixed), each point computed by the study's chapter function (``study.run``: what its notebook
+computes, without drawing the figures a sweep would not keep), and combines the points' datasets along the swept
 dimensions into ``results/sweeps/<study>.nc`` (a swept parameter that is already one of the study's dimensions,
 such as trim_table's ``speed_kts``, or that has no long_name in :mod:`xr3model.io`, such as a string-valued
 ``trim_method``, is named ``sweep_<name>``), whose ``command`` attribute reruns the sweep in a shell.
@@ -20,18 +21,15 @@ from __future__ import annotations
 
 import ast
 import itertools
-import os
 import re
 import shlex
-import shutil
-import tempfile
 from concurrent.futures import as_completed
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from . import digest, io, runner
+from . import digest, io, runner, study
 from .workers import pool as local_workers
 
 
@@ -71,15 +69,17 @@ def _key(point: dict) -> str:
     return "__".join(f"{k}={v:g}" if isinstance(v, (int, float)) else f"{k}={v}" for k, v in point.items())
 
 
-def _run_point(study: str, params: dict, point_file: str) -> str:
-    """Run one point in a scratch folder and move its dataset into place (atomic rename)."""
-    target = Path(point_file)
-    with tempfile.TemporaryDirectory(prefix="xr3-sweep-") as tmp:
-        runner.run(study, params, output=Path(tmp) / f"{study}.ipynb", results_dir=Path(tmp))
-        staged = target.with_name(f".{target.name}.{os.getpid()}.tmp")
-        shutil.copyfile(Path(tmp) / f"{study}.nc", staged)
-        os.replace(staged, target)
-    return str(target)
+def _run_point(name: str, params: dict, point_file: str) -> str:
+    """Compute one point with its chapter function (``study.run``: what the study's notebook computes,
+    without drawing its figures, which a sweep does not keep) and write its dataset atomically, with
+    the digest of its inputs as the notebook records it."""
+    values = {k: v for k, v in params.items() if k != "results_dir"}
+    try:
+        ds = study.run(name, values)
+    except ValueError as err:
+        raise runner.StudyError(f"study {name!r}: {err}") from None
+    ds.attrs["inputs_sha256"] = study.inputs_digest(name, values)
+    return str(io.write_netcdf(ds, Path(point_file)))
 
 
 def plan(study: str, settings: dict) -> tuple[list[str], list[dict], dict]:
