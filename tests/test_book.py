@@ -207,8 +207,9 @@ def test_every_page_reads_well_in_chromium(built_book, shots):
                     weight = sum(loaded.values())
                     if rel.startswith("chapters/") and weight > PAGE_BUDGET:
                         bad.append(f"{weight / 1e6:.2f} MB loaded (budget {PAGE_BUDGET / 1e6:.1f} MB)")
-                    page.screenshot(path=str(shots / f"{label}-{rel.replace('/', '_').replace('.html', '')}.png"),
-                                    full_page=True)
+                    # JPEG: a third quicker to encode than PNG for these long pages, and as legible to a reader
+                    page.screenshot(path=str(shots / f"{label}-{rel.replace('/', '_').replace('.html', '')}.jpg"),
+                                    full_page=True, type="jpeg", quality=80)
                     measured[f"{label} {rel}"] = {k: v for k, v in m.items() if k != "text"} | {
                         "bytes": weight, "problems": bad}
                     problems += [f"{label} {rel}: {b}" for b in bad]
@@ -219,4 +220,4 @@ def test_every_page_reads_well_in_chromium(built_book, shots):
         server.shutdown()
         (shots / "checks.json").write_text(json.dumps(measured, indent=1))
     assert not problems, f"(screenshots in {shots})\n" + "\n".join(problems)
-    assert len(list(shots.glob("*.png"))) >= len(WIDTHS) * len(pages(built_book))
+    assert len(list(shots.glob("*.jpg"))) >= len(WIDTHS) * len(pages(built_book))

@@ -8,7 +8,8 @@ import nbformat
 import papermill
 import pytest
 
-from xr3model import claims, io, runner, thesis
+from xr3model import claims, io, runner, study, thesis
+from xr3model.trim import TrimError
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -86,14 +87,24 @@ def test_same_inputs_give_the_same_bytes(tmp_path):
     assert files[0] == files[1]
 
 
-@pytest.mark.parametrize("name, value, words", [
-    ("weight_lbf", -5, "weight_lbf=-5 is out of range"),
-    ("speed_kts", math.nan, "speed_kts=nan is not finite"),
-    ("xcg_ft", 12.0, "xcg_ft=12.0 is off the hull"),
-    ("weight_lbf", "heavy", "weight_lbf='heavy' must be a real number"),
-    ("weight_lbf", 19000.0, "the cushion cannot lift the craft"),
-])
-def test_bad_value_fails_naming_it_and_leaves_no_results(tmp_path, name, value, words):
+BAD_VALUES = [("weight_lbf", -5, "weight_lbf=-5 is out of range"),
+              ("speed_kts", math.nan, "speed_kts=nan is not finite"),
+              ("xcg_ft", 12.0, "xcg_ft=12.0 is off the hull"),
+              ("weight_lbf", "heavy", "weight_lbf='heavy' must be a real number"),
+              ("weight_lbf", 19000.0, "the cushion cannot lift the craft")]
+
+
+@pytest.mark.parametrize("name, value, words", BAD_VALUES)
+def test_bad_value_fails_naming_it(name, value, words):
+    """What the notebook's one call computes (``study.run``) refuses each bad value in one line."""
+    with pytest.raises((ValueError, TrimError), match=words):
+        study.run("trim_table", {name: value})
+
+
+def test_a_bad_value_fails_the_notebook_and_leaves_no_results(tmp_path):
+    """Through papermill, as a user runs it: the value that passes every range check and fails only in the
+    trim (the heaviest case for the notebook) stops the run in the notebook and writes nothing."""
+    name, value, words = BAD_VALUES[-1]
     with pytest.raises(papermill.PapermillExecutionError, match=words):
         papermill.execute_notebook(str(ROOT / "studies" / "trim_table.ipynb"), str(tmp_path / "out.ipynb"),
                                    parameters={name: value, "results_dir": str(tmp_path / "results")},
