@@ -79,14 +79,6 @@ def test_chapters_end_with_their_claims(executed):
         assert "reproduced" in text, name
 
 
-def test_same_inputs_give_the_same_bytes(tmp_path):
-    files = []
-    for run in ("a", "b"):
-        runner.run("time_validation", {"t_end_s": 0.5}, output=tmp_path / run / "tv.ipynb", results_dir=tmp_path / run)
-        files.append((tmp_path / run / "time_validation.nc").read_bytes())
-    assert files[0] == files[1]
-
-
 BAD_VALUES = [("weight_lbf", -5, "weight_lbf=-5 is out of range"),
               ("speed_kts", math.nan, "speed_kts=nan is not finite"),
               ("xcg_ft", 12.0, "xcg_ft=12.0 is off the hull"),

@@ -131,13 +131,6 @@ def test_bad_settings_stop_the_run_before_anything_is_written(tmp_path):
     assert not (tmp_path / "results").exists() and not list(tmp_path.iterdir())
 
 
-def test_results_dir_parameter_is_honoured(tmp_path):
-    target = tmp_path / "elsewhere"
-    runner.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1, "results_dir": str(target)},
-               output=tmp_path / "tv.ipynb")
-    assert (target / "time_validation.nc").exists()
-
-
 def test_the_command_attribute_reruns_verbatim_to_the_same_bytes(tmp_path):
     """A list-valued parameter included: the command is run as written, by a shell, and rewrites the
     identical file."""
@@ -185,9 +178,12 @@ def test_a_failed_run_keeps_the_previous_chapter_and_the_book_refuses_it(tmp_pat
 
 
 def test_a_chapter_made_from_other_inputs_is_stale(tmp_path):
-    chapters, results = tmp_path / "chapters", tmp_path / "results"
-    nb = runner.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1}, output=chapters / "time_validation.ipynb",
-                    results_dir=results)
+    """The results_dir parameter is honoured (the dataset is there), and a chapter is current only for the
+    inputs it was made from."""
+    chapters, results = tmp_path / "chapters", tmp_path / "elsewhere"
+    nb = runner.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1, "results_dir": str(results)},
+                    output=chapters / "time_validation.ipynb")
+    assert (results / "time_validation.nc").exists()
     assert runner.is_current("time_validation", nb)
     import nbformat
     book = nbformat.read(nb, as_version=4)
