@@ -4,8 +4,8 @@ light, and read in headless Chromium at 1280 px and at phone width.
 The browser test fails on any table, figure or equation wider than the text column, any console error,
 any figure without a numbered caption or shown twice, any absolute path of a machine or Python warning text
 in a page, any request that leaves the machine or fails, an equation not typeset, and a chapter page heavier
-than 1.5 MB; it saves a full-page screenshot of every page at both widths to a folder it prints (``XR3_BOOK_SHOTS``
-chooses it), with ``checks.json``, what it measured on each page.
+than 1.5 MB; it saves a screenshot of every page at both widths to a folder it prints, with ``checks.json``, what
+it measured on each page: the first screen, or the whole page when ``XR3_BOOK_SHOTS`` names the folder.
 """
 
 import functools
@@ -26,6 +26,8 @@ from xr3model import runner
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 WIDTHS = {"desktop": 1280, "phone": 390}
+#: Whole-page screenshots, for a reader who keeps them (``XR3_BOOK_SHOTS=<folder>``); CI keeps the first screen.
+WHOLE_PAGES = bool(os.environ.get("XR3_BOOK_SHOTS"))
 #: Bytes a chapter page may load (HTML, scripts, styles, fonts, images), uncompressed.
 PAGE_BUDGET = 1_500_000
 #: Absolute paths of a machine (POSIX and Windows), as text or in a URL.
@@ -207,9 +209,10 @@ def test_every_page_reads_well_in_chromium(built_book, shots):
                     weight = sum(loaded.values())
                     if rel.startswith("chapters/") and weight > PAGE_BUDGET:
                         bad.append(f"{weight / 1e6:.2f} MB loaded (budget {PAGE_BUDGET / 1e6:.1f} MB)")
-                    # JPEG: a third quicker to encode than PNG for these long pages, and as legible to a reader
+                    # JPEG: a third quicker to encode than PNG, and as legible; the whole page when a reader asked
+                    # for the screenshots (XR3_BOOK_SHOTS), else the first screen (the page is checked whole)
                     page.screenshot(path=str(shots / f"{label}-{rel.replace('/', '_').replace('.html', '')}.jpg"),
-                                    full_page=True, type="jpeg", quality=80)
+                                    full_page=WHOLE_PAGES, type="jpeg", quality=80)
                     measured[f"{label} {rel}"] = {k: v for k, v in m.items() if k != "text"} | {
                         "bytes": weight, "problems": bad}
                     problems += [f"{label} {rel}: {b}" for b in bad]
