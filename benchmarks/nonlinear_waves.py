@@ -153,8 +153,13 @@ def two_starts(ds):
         # relative to the larger of the forced and self-excited lines: a vanishing line has no relative error
         scale = np.maximum(ds.forced_deg, ds.free_deg)
         rel = (abs(ds[k] - trimmed[k]) / scale).where(both)
+        worst = rel.where(rel == rel.max(), drop=True)
+        at = {d: float(worst[d].values[0]) for d in worst.dims}
         print(f"   {k:10s} largest difference {float(rel.max()):.2%} of the run's larger line "
-              f"(over the {int(both.sum())} runs settled from both starts)")
+              f"(over the {int(both.sum())} runs settled from both starts), at {at}: "
+              f"{float(ds[k].sel(at)):.3f} against {float(trimmed[k].sel(at)):.3f} deg")
+    print("   trim-start periods before the last window, by speed: " + "; ".join(
+        " ".join(str(v) for v in trimmed.sim_periods.sel(speed_kts=s).values.ravel()) for s in trimmed.speed_kts.values))
 
 
 def main():
