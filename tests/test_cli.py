@@ -1,4 +1,8 @@
-"""The xr3 command: JSON trim, one-line errors with a non-zero exit and no traceback."""
+"""The xr3 command: JSON trim, one-line errors with a non-zero exit and no traceback.
+
+One test runs the installed entry point in its own process; the others call ``cli.main`` in this one (the same
+code, without 2 s of interpreter start and imports each): an exception it does not turn into a one-line error
+would fail them as a traceback would."""
 
 import json
 import subprocess
@@ -6,11 +10,21 @@ import sys
 
 import pytest
 
-from xr3model import thesis
+from xr3model import cli, thesis
 
 
 def xr3(*args):
     return subprocess.run([sys.executable, "-m", "xr3model.cli", *args], capture_output=True, text=True, timeout=120)
+
+
+def main(capsys, *args):
+    """(exit code, stdout, stderr) of ``xr3 args`` run in this process."""
+    try:
+        code = cli.main(list(args))
+    except SystemExit as exit_:                          # argparse's own errors
+        code = exit_.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
 
 
 def test_trim_json_is_one_object_with_the_thesis_pressure():
@@ -26,11 +40,11 @@ def test_trim_json_is_one_object_with_the_thesis_pressure():
     assert all({"name", "omega_n_rad_s", "zeta"} <= set(m) for m in data["modes"])
 
 
-def test_trim_options_reach_the_model():
-    slow, fast = (json.loads(xr3("trim", "--json", "--speed-kts", v).stdout) for v in ("10", "30"))
+def test_trim_options_reach_the_model(capsys):
+    slow, fast = (json.loads(main(capsys, "trim", "--json", "--speed-kts", v)[1]) for v in ("10", "30"))
     pitch = lambda d: next(m["omega_n_rad_s"] for m in d["modes"] if m["name"] == "pitch")
     assert pitch(slow) < pitch(fast)                                   # planing stiffens pitch with speed
-    assert json.loads(xr3("trim", "--json", "--method", "thesis").stdout)["method"] == "thesis"
+    assert json.loads(main(capsys, "trim", "--json", "--method", "thesis")[1])["method"] == "thesis"
 
 
 @pytest.mark.parametrize("args, words, code", [
@@ -44,8 +58,8 @@ def test_trim_options_reach_the_model():
     (["studies", "run", "trim_table", "-p", "weight", "6000"], "has no parameter 'weight'", 1),
     (["frobnicate"], "invalid choice", 2),
 ])
-def test_bad_arguments_give_one_line_and_an_exit_code(args, words, code):
-    out = xr3(*args)
-    assert out.returncode == code
-    lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1 and words in lines[0] and "Traceback" not in out.stderr
+def test_bad_arguments_give_one_line_and_an_exit_code(capsys, args, words, code):
+    got, _, err = main(capsys, *args)
+    assert got == code
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and words in lines[0] and "Traceback" not in err
