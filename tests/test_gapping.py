@@ -10,7 +10,7 @@ from xr3model.contact import RegularWave, wave_terms
 from xr3model.gapping import (elements, first_harmonic, forced, gap_describing_function, limit_cycles,
                               quadratic_damping_df, wave_forcing)
 from xr3model.linear import numerical_jacobian
-from xr3model.nonlinear_waves import exact_model
+from xr3model.nonlinear_waves import exact_model, experiment
 from xr3model.simulate import forced_state, free_oscillation, wave_run
 
 gap = lambda r: np.maximum(0.0, -r)
@@ -106,3 +106,16 @@ def test_forced_harmonic_balance_off_resonance_matches_the_linear_response():
     lin = np.linalg.solve(1j * sea.omega_e(p) * np.eye(5) - ex.a, f)
     assert sol.converged and sol.stable and sol.n1 == 0.0
     assert sol.state[2] == pytest.approx(lin[2], rel=1e-3)
+
+
+def test_wave_runs_start_on_the_cycle_where_the_balance_says_it_survives():
+    """start="predicted": on the calm-water cycle exactly where the balanced forced solution leaves the pitch
+    mode unstable (df_stable = 0: off resonance at 20 kts), at trim where it is stable (at resonance);
+    "trim" starts every run at trim; an unknown start is refused naming the valid ones."""
+    kw = dict(analysis_periods=2, max_periods=14, workers=1)
+    runs = experiment(CraftParams(), [20.0], [0.2], [0.8, 1.0], start="predicted", **kw)
+    assert runs.df_stable.values.ravel().tolist() == [0, 1]
+    assert runs.sim_start_cycle.values.ravel().tolist() == [1, 0]
+    assert experiment(CraftParams(), [20.0], [0.2], [0.8], start="trim", **kw).sim_start_cycle.values.ravel().tolist() == [0]
+    with pytest.raises(ValueError, match="start='sideways': valid are predicted, cycle, trim"):
+        experiment(CraftParams(), [20.0], [0.2], [0.8], start="sideways", **kw)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import minimize_scalar
 
 
 def zero_crossings(x, y) -> np.ndarray:
@@ -109,7 +110,6 @@ def self_excited_line(time_s, y, omega_e: float, orders=(0.5, 1.0, 2.0, 3.0), fr
     itself is that close to ω_e, or the rest is below 1e-6 of y's range, the plain fit stands.
 
     Returns (mean, {n: Y_n} as :func:`harmonics`, ω_f, the series with the fitted harmonics of ω_e removed)."""
-    from scipy.optimize import minimize_scalar
     t, y = np.asarray(time_s, dtype=float), np.asarray(y, dtype=float)
     mean, lines, _ = harmonics(t, y, omega_e, orders)
     rest = y - mean - sum((a * np.exp(1j * n * omega_e * t)).imag for n, a in lines.items())

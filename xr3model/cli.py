@@ -118,10 +118,6 @@ def _sweep(args) -> int:
 
 def _golden(args) -> int:
     import tempfile
-    valid = [s for s in runner.golden_parameters() if s not in runner.GATHERING]
-    unknown = [n for n in args.names if n not in valid]
-    if unknown:
-        raise runner.StudyError(f"no golden dataset for {unknown[0]!r}: valid are {', '.join(valid)}")
     with tempfile.TemporaryDirectory(prefix="xr3-golden-") as tmp:
         for path in runner.regenerate_golden(Path(tmp), args.names):
             print(f"golden: {path}")

@@ -84,7 +84,7 @@ class RegularWave:
         """(cushion, fwd, aft, slope): the mean wave height over the cushion and over the hull forward
         and aft of the C.G., and the mean slope, at time ``t_s``, in closed form (``waves.section_mean``)."""
         phasor = self._amplitude(t_s) * np.exp(1j * self.omega_e(p) * np.asarray(t_s))
-        return tuple((phasor * m).imag for m in hull_unit_means(p, self.kx(p)))
+        return tuple((phasor * m).imag for m in waves.hull_unit_means(p, self.kx(p)))
 
 
 #: How a sea acts on the hull in the non-linear model (``hull_terms``), each adding to the one before:
@@ -96,14 +96,6 @@ FORCINGS = ("seals", "cushion", "relative")
 def check_forcing(forcing: str) -> None:
     if forcing not in FORCINGS:
         raise ValueError(f"forcing={forcing!r}: valid are {', '.join(map(repr, FORCINGS))}")
-
-
-def hull_unit_means(p: CraftParams, kx):
-    """Per unit wave amplitude, the complex means of e^{j k_x x} over the cushion (−L/2 … L/2), forward
-    (X_cg … L/2) and aft (−L/2 … X_cg) of the C.G., and the mean slope (as ``forcing.hull_means``)."""
-    half = p.length_ft / 2
-    return (waves.section_mean(kx, -half, half), waves.section_mean(kx, p.xcg_ft, half),
-            waves.section_mean(kx, -half, p.xcg_ft), waves.mean_slope(kx, p.length_ft))
 
 
 def hull_terms(p: CraftParams, sea, t_s):

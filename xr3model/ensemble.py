@@ -60,7 +60,6 @@ interpolated linearly within the step — and leaves the batch; the others go on
 from __future__ import annotations
 
 import dataclasses
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 from scipy.integrate import RK23, RK45
@@ -69,6 +68,7 @@ from . import contact, forces, plenum, waves
 from .analysis import dominant_frequency, wave_lines
 from .params import CraftParams
 from .trim import trim
+from .workers import pool as local_workers
 
 #: Embedded Runge–Kutta pairs (FSAL), their tableaux taken from scipy: Bogacki–Shampine 3(2) and
 #: Dormand–Prince 5(4).
@@ -355,7 +355,7 @@ def wave_batches(jobs, *, workers: int = 2, **kw) -> tuple[list[list[dict]], dic
     batch, in order; the summed ``evaluations``, ``calls`` and ``steps``)."""
     args = [(p, a, w, x0, kw) for p, a, w, x0 in jobs]
     if workers > 1 and len(args) > 1:
-        with ProcessPoolExecutor(max_workers=min(workers, len(args))) as pool:
+        with local_workers(min(workers, len(args))) as pool:
             done = list(pool.map(_wave_job, args))
     else:
         done = [_wave_job(a) for a in args]

@@ -122,15 +122,6 @@ def check_wave_forcing(wave_forcing: str) -> None:
         raise ValueError(f"wave_forcing={wave_forcing!r}: valid are {', '.join(map(repr, WAVE_FORCINGS))}")
 
 
-def hull_means(p: CraftParams, kx):
-    """Per unit wave amplitude, the complex mean wave height over the cushion (−L/2 … L/2), over the hull
-    forward and aft of the C.G. (X_cg … L/2, −L/2 … X_cg), and the mean slope over the hull, as
-    ``(cushion, fwd, aft, slope)`` (``waves.section_mean``, ``waves.mean_slope``)."""
-    half = p.length_ft / 2
-    return (waves.section_mean(kx, -half, half), waves.section_mean(kx, p.xcg_ft, half),
-            waves.section_mean(kx, -half, p.xcg_ft), waves.mean_slope(kx, p.length_ft))
-
-
 def pressure_sensitivity(lm) -> np.ndarray:
     """∂ẋ/∂P̄_b at fixed z, θ, M_b: how a change of plenum pressure alone drives the state (the pressure
     force and moment (II-14, II-33), the bow seal's pressure (II-21, II-36), the fan and leak flow
@@ -150,7 +141,7 @@ def cushion_forcing(lm, kx):
     dP_b/dt = (Γ P_b/V_b)(Q_in − Q_out − dV_b/dt) the wave's share of dV_b/dt is −A_b dη̄_c/dt, the
     volume flux the wave surface sweeps under the cushion.
     """
-    cushion, _, _, _ = hull_means(lm.op.params, kx)
+    cushion, _, _, _ = waves.hull_unit_means(lm.op.params, kx)
     return np.multiply.outer(lm.coeff.dpbz * cushion, pressure_sensitivity(lm))
 
 
@@ -164,7 +155,7 @@ def relative_loads(lm, kx):
     fwd, aft = forces.arms(p)
     rho_g = p.rho_slug_ft3 * p.g_ft_s2
     ws1, ws2 = forces.sidewall_widths(p, op.draft_ft, op.theta_rad)
-    _, mean_fwd, mean_aft, slope = hull_means(p, kx)
+    _, mean_fwd, mean_aft, slope = waves.hull_unit_means(p, kx)
     dh1, dh2 = -2 * rho_g * fwd * ws1, -2 * rho_g * aft * ws2            # ∂H_buoy/∂L̄_d of (II-16, II-18)
     sh, sm = seal_forcing(p, op, kx)
     heave = dh1 * mean_fwd + dh2 * mean_aft + sh - lm.coeff.dhplth * slope

@@ -53,7 +53,8 @@ def gap_describing_function(amplitude, bias):
     """(N_1, ḡ) of g = max(0, −r) for r = bias + a sin ψ, in closed form (module docstring)."""
     a = np.asarray(amplitude, dtype=float)
     r0 = np.asarray(bias, dtype=float)
-    s = np.minimum(np.maximum(r0 / a, -1.0), 1.0)              # sin β
+    # sin β; at a = 0 the bias alone decides: never a gap (r_0 ≥ 0) or always one (r_0 < 0)
+    s = np.where(a > 0, np.minimum(np.maximum(r0 / np.where(a > 0, a, 1.0), -1.0), 1.0), np.where(r0 < 0, -1.0, 1.0))
     beta, c = np.arcsin(s), np.sqrt(1.0 - s * s)
     # at s = ±1 these are exactly 0 (the bias exceeds the swing: never a gap) and −1, −r_0 (always a gap)
     n1 = (beta - np.pi / 2 + s * c) / np.pi

@@ -62,14 +62,16 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, a
     or ``max_periods``) and predictions over (speed_kts, amplitude_ft, omega_factor).
 
     ``start`` (:data:`START`): where each run starts.  ``"predicted"`` starts it where the harmonic balance
-    says it ends: on the predicted calm-water cycle (:func:`start_state`) where the forced solution leaves
+    says it ends: on the predicted calm-water cycle (:func:`on_cycle`) where the forced solution leaves
     the pitch mode unstable (``df_stable`` = 0: the self-excited part survives the wave), at trim where
     it is stable (the wave quenches the cycle); ``"cycle"`` starts every run on the cycle wherever the
     calm-water pitch mode is unstable; ``"trim"`` starts every run at trim, from where a surviving
     self-excited part grows at the mode's own small rate (at 20 kts from 0.01° to 3° in about 90
     encounter periods) and a quenched cycle started on decays at its own (at 10 kts by about 17 % every
-    20 periods).  The start decides only how long a run takes to settle: on the default grid every run
-    that settled from two starts settled to the same lines (``benchmarks/nonlinear_waves.py``)."""
+    20 periods).  The start is meant to decide only how long a run takes to settle; on the default grid
+    the forced lines of the two starts agree to well under the criterion, and a self-excited part that
+    drifts slowly can pass the criterion from both sides a few percent apart (``benchmarks/nonlinear_waves.py``
+    prints both, run by run)."""
     if start not in START:
         raise ValueError(f"start={start!r}: valid are {', '.join(START)}")
     speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))
@@ -86,17 +88,17 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, a
     omega_e = np.stack([np.reshape(f * wp[s], shape[1:]) for s in speeds])
     jobs = []
     for i, s in enumerate(speeds):
-        models = linearize(trim(params[s])), exact_model(params[s])
+        lm, ex = models = linearize(trim(params[s])), exact_model(params[s])
         for j in range(len(a)):
             idx = (i,) + np.unravel_index(j, shape[1:])
             for k, v in predictions(params[s], float(a[j]), float(omega_e[idx]), models).items():
                 data[k][idx] = v
-        cycle = start_state(params[s]) if start != "trim" else None
-        on = np.zeros(len(a), bool) if cycle is None else \
+        c = stable_cycle(ex) if start != "trim" else None
+        on = np.zeros(len(a), bool) if c is None else \
             np.ones(len(a), bool) if start == "cycle" else data["df_stable"][i].ravel() == 0
         data["sim_start_cycle"][i] = on.reshape(shape[1:])
-        at_trim = trim(params[s]).state[:, None]
-        x0 = np.where(on, cycle[:, None], at_trim) if on.any() else at_trim
+        at_trim = lm.op.state[:, None]
+        x0 = np.where(on, on_cycle(ex, c)[:, None], at_trim) if on.any() else at_trim
         jobs.append((params[s], a, f * wp[s], x0))
     batches, _ = ensemble.wave_batches(jobs, workers=workers, analysis_periods=analysis_periods,
                                        samples_per_period=samples_per_period, max_periods=max_periods,
@@ -119,14 +121,6 @@ def on_cycle(ex, c: gapping.LimitCycle) -> np.ndarray:
     """A state on the predicted cycle ``c`` of the exact linearisation ``ex``: trim plus the imaginary
     part of the cycle's mode shape (one phase of it)."""
     return ex.op.state + c.state.mode.imag
-
-
-def start_state(p: CraftParams) -> np.ndarray | None:
-    """Where a wave run of ``p`` starts: on the predicted calm-water cycle (:func:`on_cycle`, where
-    :func:`calm_water` starts too), or None where the linear pitch mode is stable (trim is then the start)."""
-    ex = exact_model(p)
-    c = stable_cycle(ex)
-    return None if c is None else on_cycle(ex, c)
 
 
 def df_curves(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors) -> xr.Dataset:

@@ -298,12 +298,6 @@ class ControllerMatrices:
         return control.ss(self.aa - self.ba @ self.k - self.l @ self.cy, self.l, -self.k, np.zeros((1, 2)),
                           inputs=list(MEASUREMENTS), outputs=["delta_cmd"], name="lqg")
 
-    def observer(self):
-        """(A_o, B_y, B_u) of x̂' = A_o x̂ + B_y y + B_u δ_applied, A_o = aa − l cy: the form run in the
-        simulation, fed the deflection actually commanded after the limits (so the estimate does not wind
-        up when the fin saturates)."""
-        return self.aa - self.l @ self.cy, self.l, self.ba
-
 
 @dataclass(frozen=True)
 class Design:
@@ -435,14 +429,6 @@ class DigitalController:
         """y in, δ_c out, discrete time (``dt_s``), without the limits."""
         return control.ss(self.f - self.gu @ self.k, self.gy, -self.k, np.zeros((1, 2)), self.dt_s,
                           inputs=list(MEASUREMENTS), outputs=["delta_cmd"], name="lqg_digital")
-
-
-def emulate(m: ControllerMatrices, dt_s: float) -> DigitalController:
-    """The continuous controller run digitally as it stands (emulation): its observer x̂' = A_o x̂ + B_y y +
-    B_u δ discretised exactly with y and δ held over the period."""
-    ao, by, bu = m.observer()
-    phi, gam = _zoh(ao, np.hstack([by, bu]), dt_s)
-    return DigitalController(phi, gam[:, :2], gam[:, 2:], m.k, dt_s)
 
 
 def _van_loan(a, w, dt):

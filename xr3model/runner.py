@@ -259,7 +259,7 @@ def is_current(study: str, chapter: Path) -> bool:
 LONGEST = ("describing_function",)
 
 
-def _last_duration(study: str) -> float:
+def _last_duration(study: str) -> float | None:
     """Seconds the last run of ``study`` took (papermill's record in its chapter), or None."""
     import nbformat
     try:
@@ -347,7 +347,12 @@ def regenerate_golden(work: Path, studies=None) -> list[Path]:
     from .io import write_netcdf, open_dataset
     results = work / "results"
     written = []
-    chosen = golden_parameters() if not studies else {s: golden_parameters()[s] for s in studies}
+    golden = golden_parameters()
+    valid = [s for s in golden if s not in GATHERING]
+    unknown = [s for s in studies or () if s not in valid]
+    if unknown:
+        raise StudyError(f"no golden dataset for {unknown[0]!r}: valid are {', '.join(valid)}")
+    chosen = golden if not studies else {s: golden[s] for s in studies}
     for study, params in chosen.items():
         run(study, params, output=work / "chapters" / f"{study}.ipynb", results_dir=results)
     for study in [s for s in chosen if s not in GATHERING]:

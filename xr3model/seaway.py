@@ -87,10 +87,10 @@ class IrregularSea:
         return self.ramp(t_s) * eta
 
     def hull_means(self, p: CraftParams, t_s):
-        """(cushion, fwd, aft, slope) at ``t_s``, in closed form per component (``contact.hull_unit_means``)."""
+        """(cushion, fwd, aft, slope) at ``t_s``, in closed form per component (``waves.hull_unit_means``)."""
         phasors = self._phasors(p, t_s)
         return tuple(self.ramp(t_s) * np.tensordot(m, phasors, axes=([0], [0])).imag
-                     for m in contact.hull_unit_means(p, self.kx(p)))
+                     for m in waves.hull_unit_means(p, self.kx(p)))
 
 
 def realise(spectrum: str, hs_ft: float, tp_s: float, gamma: float, heading_deg: float, *, seed: int,
@@ -138,7 +138,7 @@ class Tabulated:
         spatial = np.exp(1j * np.multiply.outer(x, kx))                                  # (S, C)
         object.__setattr__(self, "eta", ramp * np.tensordot(spatial, phasors, axes=([1], [0])).imag)   # (S, T) + batch
         object.__setattr__(self, "means", tuple(ramp * np.tensordot(m, phasors, axes=([0], [0])).imag
-                                                for m in contact.hull_unit_means(self.p, kx)))
+                                                for m in waves.hull_unit_means(self.p, kx)))
         for name in ("forcing", "heading_deg", "hull_wavenumber"):
             object.__setattr__(self, name, getattr(self.sea, name))
 
@@ -229,7 +229,7 @@ def linear_run(lm, cases, duration_s: float, dt_s: float = 0.04) -> dict:
     eta_bow = np.stack([component_series(sea, p, forcing.bow_elevation(p, sea.kx(p)), times) for sea, _ in cases], -1)
     for k, (sea, wf) in enumerate(cases):
         if wf in ("cushion", "relative"):
-            pb[:, k] += lm.coeff.dpbz * component_series(sea, p, contact.hull_unit_means(p, sea.kx(p))[0], times)
+            pb[:, k] += lm.coeff.dpbz * component_series(sea, p, waves.hull_unit_means(p, sea.kx(p))[0], times)
     return dict(time_s=times, z_ft=z, theta_rad=theta, pbbar_lbf_ft2=pb, bow_immersion_ft=z - fwd * theta + eta_bow)
 
 

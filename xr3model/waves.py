@@ -118,3 +118,12 @@ def hull_wavenumber_of(p: CraftParams, omega_i, heading_deg, hull_wavenumber: st
     check_hull_wavenumber(hull_wavenumber)
     k = wavenumber(p, omega_i)
     return k if hull_wavenumber == "thesis" else -k * cos_heading(heading_deg)
+
+
+def hull_unit_means(p: CraftParams, kx):
+    """Per unit wave amplitude, the complex means of e^{j k_x x} over the cushion (−L/2 … L/2), over the hull
+    forward (X_cg … L/2) and aft (−L/2 … X_cg) of the C.G., and the mean slope over the hull, as
+    ``(cushion, fwd, aft, slope)`` (:func:`section_mean`, :func:`mean_slope`)."""
+    half = p.length_ft / 2
+    return (section_mean(kx, -half, half), section_mean(kx, p.xcg_ft, half),
+            section_mean(kx, -half, p.xcg_ft), mean_slope(kx, p.length_ft))
