@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from xr3model.analysis import (crossing_frequency, dominant_frequency, harmonics, local_extrema, peak_frequency,
-                               self_excited_line,
+                               self_excited_line, wave_lines,
                                slope_per_octave, zero_crossings)
 
 
@@ -201,6 +201,23 @@ def test_a_strong_self_excited_line_does_not_leak_into_the_forced_one():
     near = 0.1 + forced + 4.4 * np.sin((we + 0.5 * step) * t)
     _, alone, _ = harmonics(t, near, we)
     assert self_excited_line(t, near, we)[1] == alone
+
+
+def test_wave_lines_of_a_known_window():
+    """wave_lines on a synthetic window: the forced and self-excited pitch lines of the leak case, a 0.3 ft heave
+    line at ω_e, and a gap open over a known part of the window."""
+    we, wf = 3.894287, 4.901
+    t = np.arange(20 * 24) * (2 * np.pi / we) / 24
+    theta = 0.2 * np.sin(we * t + 0.4) + 4.4 * np.sin(wf * t + 2.0)
+    heave = 0.05 + 0.3 * np.sin(we * t - 1.0)
+    gap = np.maximum(0.0, 2.0 * np.sin(wf * t))                          # open half the time, 2 ft² at most
+    lines = wave_lines(t, theta, heave, gap, we)
+    assert lines["forced_deg"] == pytest.approx(0.2, abs=1e-6) and lines["heave_ft"] == pytest.approx(0.3, abs=1e-9)
+    assert lines["free_rad_s"] == pytest.approx(wf, rel=1e-7)
+    # √2 × rms of a sinusoid over a window that is not a whole number of its periods: within 1 % of 4.4
+    assert lines["free_deg"] == pytest.approx(4.4, rel=0.01)
+    assert lines["half_deg"] < 1e-6 and lines["second_deg"] < 1e-6
+    assert lines["gap_max_ft2"] == pytest.approx(2.0, rel=1e-3) and lines["gap_fraction"] == pytest.approx(0.5, abs=0.01)
 
 
 # --- dominant frequency -------------------------------------------------------------------------------

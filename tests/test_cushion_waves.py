@@ -7,6 +7,7 @@ import pytest
 from xr3model import CraftParams, contact, forces, forcing, linearize, trim, waves
 from xr3model.contact import RegularWave
 from xr3model.response import frequency_response
+from xr3model.linear import numerical_jacobian
 
 Z, ZDOT, THETA, OMEGA, MB = range(5)
 ROWS = [ZDOT, OMEGA, MB]
@@ -65,9 +66,13 @@ def test_uniform_rise_is_the_craft_sinking(lm):
 
 def test_cushion_forcing_is_the_pressure_part_of_the_z_column(lm):
     """A uniform wave inside the cushion acts on the state exactly as the pressure change of a sinkage."""
-    g = forcing.pressure_sensitivity(lm)
-    assert np.allclose(forcing.cushion_forcing(lm, 0.0).real, g * lm.coeff.dpbz)
-    assert g[MB] == pytest.approx(lm.coeff.dmbz / lm.coeff.dpbz, rel=1e-12)
+    # a foot of water inside the cushion takes A_b ft³ from V_b: at fixed M_b the isentropic pressure rises
+    # as if M_b rose by M_b A_b / V_b, so the forcing is that much of the non-linear model's M_b column
+    op, p = lm.op, lm.op.params
+    jac = numerical_jacobian(p, op.state)
+    assert np.allclose(forcing.cushion_forcing(lm, 0.0).real, jac[:, MB] * op.mb_slug * p.ab_ft2 / op.vb_ft3,
+                       rtol=1e-7, atol=1e-6)
+    assert lm.coeff.dpbz == pytest.approx(p.gamma * (op.pbbar_lbf_ft2 + p.pa_lbf_ft2) * p.ab_ft2 / op.vb_ft3, rel=1e-10)
 
 
 @pytest.mark.parametrize("model", ["seals", "cushion", "relative"])

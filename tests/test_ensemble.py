@@ -14,7 +14,7 @@ from xr3model import CraftParams, contact, forces, waves
 from xr3model.analysis import wave_lines
 from xr3model.ensemble import WAVE_KEYS, limit_cycles, wave_runs
 from xr3model.nonlinear_waves import pitch_frequency
-from xr3model.simulate import free_oscillation, wave_point, wave_run
+from xr3model.simulate import free_oscillation, wave_run
 from xr3model.trim import trim
 
 REL, ABS_DEG = 5e-3, 2e-3
@@ -60,17 +60,6 @@ def test_batched_derivative_is_the_scalar_one_per_run():
         for j in (0, 4, 8):
             one = contact.wave_terms(p, float(draft[i, j]), float(x[2, j]), seas[j], float(t[j] + i))
             np.testing.assert_allclose([v[i, j] for v in terms], one, rtol=1e-12, atol=1e-12)
-
-
-def test_wave_lines_is_the_reduction_of_wave_point():
-    p = CraftParams(speed_kts=20.0)
-    we = 1.25 * pitch_frequency(p)
-    point = wave_point(p, 0.1, we, 10, 4, 24)
-    run = wave_run(p, contact.RegularWave(0.1, _incident(p, we), 180.0), settle_periods=10, analysis_periods=4,
-                   samples_per_period=24)
-    w = run.window
-    lines = wave_lines(run.time_s[w], np.degrees(run.state[2][w]), run.state[0][w], run.gap_area_ft2[w], we)
-    assert lines == {k: v for k, v in point.items() if k not in ("status", "omega_i")}
 
 
 @pytest.mark.parametrize("speed, amplitude, factor", [(20.0, 0.2, 1.0), (30.0, 0.3, 1.0)])

@@ -5,6 +5,7 @@ chapter's settings."""
 
 import numpy as np
 import pytest
+import scipy.stats
 
 from xr3model import CraftParams, habitability, irregular, seaway, spectra, study, trim, linearize
 from xr3model.chapters import irregular_seas, seas
@@ -147,8 +148,8 @@ def test_linear_model_in_time_gives_the_spectral_rms(heading):
 
 
 def test_gap_statistics_scale_with_the_sea():
-    """Gapped fraction Phi(-r0/sigma) and per-cycle probability exp(-r0^2/2 sigma^2) grow with H_s; the
-    RMS values scale linearly."""
+    """Gapped fraction Phi(-r0/sigma) and per-cycle probability exp(-r0^2/2 sigma^2), sigma integrated
+    independently from the bow-immersion transfer function; the RMS values scale linearly."""
     p = CraftParams(speed_kts=15.0, fin_area_ft2=5.0)
     wi = np.geomspace(0.3, 12.0, 800)
     tf = irregular.transfer_functions(p, wi, 15.0, 180.0, wave_forcings=("relative",)).isel(heading_deg=0, speed_kts=0)
@@ -157,9 +158,13 @@ def test_gap_statistics_scale_with_the_sea():
                         coords={"sea_hs_ft": [0.5, 1.0], "omega_i": wi})
     st = irregular.statistics(tf, spec, 0.5, 32.0, 7200.0).isel(forcing=0)
     assert float(st.pitch_rms_deg[1] / st.pitch_rms_deg[0]) == pytest.approx(2.0, rel=1e-9)
-    sig = st.bow_immersion_rms_ft.values
-    assert st.gap_cycle_probability.values == pytest.approx(np.exp(-0.25 / (2 * sig**2)))
-    assert np.all(np.diff(st.gap_time_fraction.values) > 0)
+    # the bow immersion's standard deviation integrated here from its transfer function and the sea, then
+    # the Gaussian gapped fraction and Rice's per-cycle probability for r0 = 0.5 ft
+    sig = np.sqrt([np.trapezoid(np.abs(tf.tf_bow_immersion.isel(forcing=0).values) ** 2 * spectra.jonswap(wi, h, TP, 3.3), wi)
+                   for h in (0.5, 1.0)])
+    assert st.bow_immersion_rms_ft.values == pytest.approx(sig, rel=1e-9)
+    assert st.gap_time_fraction.values == pytest.approx(scipy.stats.norm.sf(0.5 / sig), rel=1e-9)
+    assert st.gap_cycle_probability.values == pytest.approx(np.exp(-0.25 / (2 * sig**2)), rel=1e-9)
 
 
 def test_limiting_sea_interpolates_the_first_crossing():

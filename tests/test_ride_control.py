@@ -155,15 +155,15 @@ def test_margins_against_the_loop_transfer_function_by_hand(designs, speed):
     assert mg["stability_margin"] > 0.4 and mg["phase_margin_deg"] > 45
 
 
-def test_sensitivities_add_to_one(designs):
+def test_sensitivities_are_those_of_the_loop(designs):
     d = designs[20.0]
     s, t = rc.sensitivities(d.plant, d.matrices)
     w = np.geomspace(0.1, 500.0, 50)
     sj = np.array([complex(np.ravel(s(1j * x))[0]) for x in w])
     tj = np.array([complex(np.ravel(t(1j * x))[0]) for x in w])
-    assert np.allclose(sj + tj, 1.0, atol=1e-9)
     lj = rc.loop_frequency_response(d.plant, d.matrices, w)
     assert np.allclose(sj, 1 / (1 + lj), rtol=1e-8)
+    assert np.allclose(tj, lj / (1 + lj), rtol=1e-8)
 
 
 # --- the schedule and the digital controller -----------------------------------------------------------------
