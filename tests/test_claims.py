@@ -144,7 +144,8 @@ def test_the_other_classes_at_their_boundaries():
     order = claims.band_order(thesis._n("10", "1", "s", "", "order"))
     assert order.holds(3.17) and order.holds(31.6) and not order.holds(3.15) and not order.holds(31.7)
     record = claims.band_record(thesis._n("5.04", "1", "s", "", "record"))
-    assert (record.lo, record.hi) == pytest.approx((5.04 * (1 - 1 / 60), 5.04 * (1 + 1 / 60)))
+    # a period of 2π/5.04 = 1.2467 s: the 3 s record holds two, 2.4933 s, and 0.05 s of it is 2.005 %
+    assert (record.lo, record.hi) == pytest.approx((5.04 * (1 - 0.05 / 2.4933), 5.04 * (1 + 0.05 / 2.4933)), rel=1e-4)
     lm = claims.band_lm_grid(thesis._n("4", "1", "s", "", "lm_grid"))
     assert (lm.lo, lm.hi) == (3.5, 4.5)
 

@@ -229,9 +229,11 @@ RECORD_S, OUTDEL_S = 3.0, 0.05
 
 
 def band_record(claim: thesis.Claim, **_) -> Band:
-    rel = OUTDEL_S / RECORD_S
+    period = 2 * math.pi / abs(claim.value)
+    span = period * max(1, math.floor(RECORD_S / period))          # the whole periods the record holds
+    rel = OUTDEL_S / span
     lo, hi = _hull(digits_interval(claim.value, claim.printed), (claim.value * (1 - rel), claim.value * (1 + rel)))
-    return Band(lo, hi, f"3 s record printed every 0.05 s: ±{100 * rel:.2f} %")
+    return Band(lo, hi, f"3 s record printed every 0.05 s, {span:.2f} s of whole periods: ±{100 * rel:.2f} %")
 
 
 #: Booth's Loads and Motions frequencies: 1, 2, 3, 4, 5, 6, 8, 10 rad/s (ch. V.E.1.a), 1 rad/s apart.
@@ -257,7 +259,7 @@ TOLERANCE_CLASSES = {c.name: c for c in (
                    "points printed truncated: 3.39 = 25^(19/50) = 3.3979, 4.68 = 25^(24/50) = 4.6884, 5.0 = 25^(25/50), "
                    "6.46 = 25^(29/50) = 6.4685, 8.36 = 25^(33/50) = 8.3685, 11.54 = 25^(38/50) = 11.546, 14 = "
                    "25^(41/50) = 14.005. A feature of the continuous response lies within half a step of the grid "
-                   "point that shows it: ±ln(25)/100 = ±3.27 % in ω_e. A claim in ω_i or L/λ carries the same "
+                   "point that shows it: ±ln(25)/100 = ±0.0322 in ln ω_e (+3.27 %, −3.17 %). A claim in ω_i or L/λ carries the same "
                    "half step through (V-8) and (V-6) at its speed. The grid points consistent with the printed "
                    "digits are the candidates; a number no grid point prints (20.0) was read between two of "
                    "them, and its digits' interval is widened by half a step."),
@@ -266,7 +268,7 @@ TOLERANCE_CLASSES = {c.name: c for c in (
                    "VI.C.2.a), in ω_e for ahead and cross seas and in ω_i for following seas (the top, 7.85, "
                    "gives the quoted −40 rad/s end). The quoted 4.26 = 0.1·78.5^(43/50) = 4.2617, 3.9 = "
                    "0.1·78.5^(42/50) = 3.905 and −4.11 = (V-8) at ω_i = 0.1·78.5^(39/50) = 3.006 are grid points. "
-                   "Half a step: ±ln(78.5)/100 = ±4.46 %."),
+                   "Half a step: ±ln(78.5)/100 = ±0.0436 in ln ω (+4.46 %, −4.27 %)."),
     ToleranceClass("digits", band_digits,
                    "A table value or a number of the text stands for every value that prints as it: rounded (± half "
                    "a unit of its last digit) or truncated (up to one unit beyond it), since the thesis's printout "
@@ -284,8 +286,9 @@ TOLERANCE_CLASSES = {c.name: c for c in (
                    "run, as the thesis's error plots show it."),
     ToleranceClass("record", band_record,
                    "A frequency measured on the 3.0 s step run printed every 0.05 s (listing 1 FINTIM, OUTDEL): each "
-                   "crossing time is good to half a sample, so a frequency from crossings spanning at most the "
-                   "record is good to 0.05/3.0 = ±1.67 % (or its printed digits, if coarser)."),
+                   "crossing time is good to half a sample, so a frequency from crossings spanning the whole periods "
+                   "the record holds, k·T with k = floor(3.0/T), is good to 0.05/(k·T): ±2.01 % at 5.04 rad/s "
+                   "(2 periods, 2.49 s), never better than 0.05/3.0 = ±1.67 % (or its printed digits, if coarser)."),
     ToleranceClass("lm_grid", band_lm_grid,
                    "A Loads and Motions frequency read off Booth's runs at 1, 2, 3, 4, 5, 6, 8 and 10 rad/s (ch. "
                    "V.E.1.a: 'the frequency interval ... 1 rad/sec'): ± half the interval, 0.5 rad/s."),
@@ -322,6 +325,7 @@ class Reading:
 _PITCH_FREQUENCY_CLAIMS = ("trim.omega_p_rad_s", "ahead.heave_peak_10kts", "ahead.heave_peak_30kts",
                            "ahead.heave_peak_30kts_alt", "ahead.pitch_peak_10kts", "ahead.pitch_flattening_20kts",
                            "ahead.pitch_resonance_20kts", "ahead.pitch_peak_30kts", "step.pitch_rate_frequency",
+                           "modes.pitch_imag",
                            *(f"nulls.l_over_lambda_pitch_node_{v}kts" for v in (10, 20, 30)),
                            *(f"nulls.pitch_node_omega_i_{v}kts" for v in (10, 20, 30)))
 READINGS = (
@@ -333,16 +337,16 @@ READINGS = (
             "3.39/5.02 (4.68, 5.0 in Fig 19)/6.46. Every claim measuring the linear pitch frequency at those "
             "speeds is calibrated by it", _PITCH_FREQUENCY_CLAIMS,
             {"I_yy = 5620 (listings 1-2)": {"iyy_slug_ft2": 5620.0}, "I_yy = 5020 (listing 3)": {"iyy_slug_ft2": 5020.0}}, parameter="iyy_slug_ft2"),
-    Reading("C.G. position X_cg", "-0.125 ft (listings 1-2)", "draft 8.485 in, θ 1.186° with -.125; 8.364 in, 1.253° "
-            "with the text's -.175 (table 8.497, 1.21)", ("trim.draft_in", "trim.theta_deg", "trim.lm_xcg_ft"),
+    Reading("C.G. position X_cg", "-0.125 ft (listings 1-2)", "at the true root (33.6 ft/s) draft 8.485 in, θ 1.186° with "
+            "-.125; 8.364 in, 1.253° with the text's -.175 (table 8.497, 1.21)", ("trim.draft_in", "trim.theta_deg"),
             {"X_cg = -0.175 (ch. IV.B)": {"xcg_ft": -0.175}}, parameter="xcg_ft"),
-    Reading("seal contact length", "2.0 × seal draft (listings XSEAL1=2.0*(...))", "draft 8.485 in with 2.0, 8.895 in "
-            "with the text's 1.65 (table 8.497)", ("trim.draft_in",), {"X_seal = 1.65 L_d (text, II-20)": {"seal_contact_factor": 1.65}}, parameter="seal_contact_factor"),
+    Reading("seal contact length", "2.0 × seal draft (listings XSEAL1=2.0*(...))", "at the true root (33.6 ft/s) draft "
+            "8.485 in with 2.0, 8.895 in with the text's 1.65 (table 8.497)", ("trim.draft_in",), {"X_seal = 1.65 L_d (text, II-20)": {"seal_contact_factor": 1.65}}, parameter="seal_contact_factor"),
     Reading("planing force (II-30)", "the listings' -(C_la/2) ρ V² (W_s1+W_s2) L θ", "the text's (II-30, 31) is half "
-            "of it; with it draft 9.60 in, θ 1.88° (table 8.497 in, 1.21°)", ("trim.draft_in", "trim.theta_deg"),
+            "of it; with it (true root, 33.6 ft/s) draft 9.60 in, θ 1.88° (table 8.497 in, 1.21°)", ("trim.draft_in", "trim.theta_deg"),
             {"planing force as (II-30, 31), i.e. C_la/2": {"cla": 0.75}}),
-    Reading("planing moment arm (II-40)", "5.0 ft = L/4 (listings PPLAN=5.0*HPLAN)", "θ 1.186° with 5.0, 1.202° with the "
-            "text's L/4 + X_cg = 4.875 (table 1.21); draft 8.485 against 8.454 in", ("trim.theta_deg", "trim.draft_in"),
+    Reading("planing moment arm (II-40)", "5.0 ft = L/4 (listings PPLAN=5.0*HPLAN)", "at the true root (33.6 ft/s) θ 1.186° "
+            "with 5.0, 1.202° with the text's L/4 + X_cg = 4.875 (table 1.21); draft 8.485 against 8.454 in", ("trim.theta_deg", "trim.draft_in"),
             {"arm L/4 + X_cg = 4.875 (text, II-40)": {"planing_arm_ft": 4.875}}, parameter="planing_arm_ft"),
     Reading("cross-sea wave number", "k along the hull, as the listing (hull_wavenumber='thesis')", "the thesis's "
             "cross-sea pitch null at 3.5 rad/s exists only with k along the hull",

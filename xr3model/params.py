@@ -42,7 +42,7 @@ class CraftParams:
     # --- craft parameters (the tuned set of ch. IV.B) -------------------------------------------
     xcg_ft: float = _p(-0.125, "ft", -50.0, 50.0, "C.G. ahead of the geometric centre, Xcg",
                        "listings 1-2 XCG=-.125 (ch. IV.B's 9.825 ft from the transom would be -0.175); calibrated on: "
-                       "trim.draft_in, trim.theta_deg, trim.lm_xcg_ft (the table's draft and pitch)")
+                       "trim.draft_in, trim.theta_deg (the table's draft and pitch)")
     xcp_ft: float = _p(0.4, "ft", -50.0, 50.0, "centre of pressure ahead of the geometric centre, Xcp",
                        "listings PARAMETER XCP=.4")
     cla: float = _p(1.5, "1", 0.0, 10.0, "planing lift-curve slope C_la (II-30)",

@@ -245,7 +245,7 @@ TRIM_ITERATION = {
     "lm_speed_kts": _n("20", "kt", "ch. IV.B; listing 1 PARAMETER ... V=33.", _IVB + " The time-domain listing's card "
                        "PARAMETER ZDOT0=0.0,OMEGO=0.0,THETA=0.0,V=33. gives the speed in ft/s.", kind="arithmetic"),
     "lm_xcg_ft": _n("-0.175", "ft", "ch. IV.B", _IVB + " (9.825 ft ahead of the transom of a 20 ft hull is X_cg = "
-                    "9.825 - 10 = -0.175 ft.)"),
+                    "9.825 - 10 = -0.175 ft.)", kind="other model"),
 }
 
 # --- eigenvalues and pitch frequencies, ch. II.D.2.e, II.E, III.F, IV.C.4 ------------------------
