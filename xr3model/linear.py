@@ -16,13 +16,16 @@ What ch. III neglects (each measured in ``tests/test_linear.py`` and the trim ch
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from . import forces
 from .params import CraftParams
 from .trim import OperatingPoint
+
+if TYPE_CHECKING:                                      # python-control costs 0.9 s to import (scipy.signal);
+    import control                                     # most studies never build a StateSpace
 
 #: The thesis's 9-state vector (Fig 4), in order.
 THESIS_STATE = ("z", "zdot", "z2dot", "theta", "omega", "alfa", "pbbar", "mb", "mbdot")
@@ -196,6 +199,7 @@ class LinearModel:
         ``actuated``: the fin deflection ``fin_deflection_rad`` as a third input (``b_actuated``), and the
         accelerations z̈ and α then carry the inputs' direct part in D (with the default D = 0 they are the
         state part only, as the other chapters use them)."""
+        import control
         if not actuated:
             return control.ss(self.a, self.b, self.c, np.zeros((len(OUTPUTS), 2)),
                               inputs=["force_lbf", "moment_ft_lbf"], outputs=list(OUTPUTS), states=list(forces.STATE))
@@ -207,6 +211,7 @@ class LinearModel:
 
     def thesis_statespace(self) -> control.StateSpace:
         """The thesis's 9-state system of Fig 4 (unforced; B = 0, all states out)."""
+        import control
         n = len(THESIS_STATE)
         return control.ss(self.a_thesis, np.zeros((n, 1)), np.eye(n), np.zeros((n, 1)),
                           outputs=list(THESIS_STATE), states=list(THESIS_STATE))

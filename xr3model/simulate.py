@@ -12,7 +12,6 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-import control
 import numpy as np
 import xarray as xr
 from scipy.integrate import solve_ivp
@@ -52,6 +51,7 @@ def weight_step(p: CraftParams, wstep_lbf: float = 100.0, t_end_s: float = 3.0, 
     if not -p.weight_lbf < wstep_lbf < p.weight_lbf:
         raise ValueError(f"wstep_lbf={wstep_lbf!r} must lie in (-weight_lbf, weight_lbf) = "
                          f"(-{p.weight_lbf:g}, {p.weight_lbf:g}) lbf")
+    import control                                               # 0.9 s to import: only where it is used
     op = trim(p, trim_method)
     after = p.replace(weight_lbf=p.weight_lbf - wstep_lbf)       # M = (W − W_step)/G, as the listing
     lm = linearize(op, after)
