@@ -467,18 +467,35 @@ def figure(fig, caption: str, *, thesis=(), name: str = "", alt: str = ""):
         name, n = f"{base}-{n}", n + 1
     _names.add(name)
     text = (f"Thesis {_figures_text(keys)} — " if keys else "Not in the thesis — ") + caption
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, facecolor="white", bbox_inches="tight", pad_inches=0.04)
+    image = _drawn(fig)
     plt.close(fig)
-    image = Image.open(io.BytesIO(buf.getvalue())).convert("RGB")
-    small = io.BytesIO()
+    full, small = io.BytesIO(), io.BytesIO()
+    image.save(full, format="png")
     image.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE).save(small, format="png", optimize=True)
-    data = min(buf.getvalue(), small.getvalue(), key=len)
+    data = min(full.getvalue(), small.getvalue(), key=len)
     width = round(image.width * 100 / DPI)
     plain = re.sub(r"[`*$]", "", text)
     display({"image/png": base64.b64encode(data).decode("ascii"), "text/plain": f"<Figure: {plain}>"}, raw=True,
             metadata={"image/png": {"width": width},
                       "xr3": {"figure": {"caption": text, "name": name, "alt": alt or plain}}})
+
+
+def _drawn(fig, pad_inches: float = 0.04):
+    """``fig`` drawn once at :data:`DPI` on white and cropped to its tight box plus ``pad_inches``, as an RGB
+    image: what ``savefig(bbox_inches="tight")`` gives, which draws (and lays out) the figure twice."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    fig.set_dpi(DPI)
+    fig.patch.set_facecolor("white")
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    canvas.draw()
+    box = fig.get_tightbbox(canvas.get_renderer()).padded(pad_inches)
+    pixels = np.asarray(canvas.buffer_rgba())
+    height, width = pixels.shape[:2]
+    x0, x1 = max(0, math.floor(box.x0 * DPI)), min(width, math.ceil(box.x1 * DPI))
+    y0, y1 = max(0, math.floor(height - box.y1 * DPI)), min(height, math.ceil(height - box.y0 * DPI))
+    return Image.fromarray(pixels[y0:y1, x0:x1]).convert("RGB")
 
 
 def glue(name: str, value, *, display: bool = False) -> None:
