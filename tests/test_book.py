@@ -190,7 +190,10 @@ def test_every_page_reads_well_in_chromium(built_book, shots):
                         except Exception:              # a redirect or an aborted body: nothing loaded
                             pass
                     page.on("response", response)
-                    page.goto(base + rel, wait_until="networkidle")
+                    # "load": every script, style and image of the page is in; the equations are SVG from the build
+                    # (no script typesets them), so the half-second network quiet of "networkidle" would only wait
+                    page.goto(base + rel, wait_until="load")
+                    page.evaluate("document.fonts.ready.then(() => true)")
                     m = page.evaluate(CHECKS_JS)
                     broken = page.evaluate("Array.from(document.images).filter(i => !(i.complete && i.naturalWidth > 0))"
                                            ".map(i => i.getAttribute('src'))")
