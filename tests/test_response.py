@@ -134,3 +134,17 @@ def test_sparse_unwrap_is_numpy_unwrap_value_for_value():
     x = rng.normal(size=(2, 3, 50)) + 1j * rng.normal(size=(2, 3, 50))
     assert np.array_equal(_phase_deg(x), np.degrees(np.unwrap(np.angle(x), axis=-1)))
     assert np.array_equal(_db(x), 10 * np.log10(np.abs(x)))
+
+
+def test_rate_and_acceleration_gains_and_phases_are_those_of_their_complex_amplitudes():
+    """The dataset derives a rate's gain and phase from the displacement's ((jω_e)^n: n·10 log10|ω_e| and a
+    constant turn per row); held against db() and phase_deg() (numpy.unwrap) of the complex amplitudes it
+    returns, in head and beam seas, and in following seas where ω_e changes sign along the row (overrun)."""
+    p = CraftParams()
+    ds = frequency_response(p, omega_i=np.geomspace(0.2, 8.0, 400), speed_kts=[10.0, 30.0],
+                            heading_deg=[0.0, 45.0, 90.0, 180.0])
+    overrun = (ds.omega_e < 0).any("omega_i") & (ds.omega_e > 0).any("omega_i")
+    assert overrun.sel(heading_deg=0.0).all() and not overrun.sel(heading_deg=180.0).any()
+    for name in ("heave_rate", "heave_acceleration", "pitch_rate", "pitch_acceleration"):
+        assert np.allclose(ds[f"{name}_db"], db(ds[name]), rtol=0, atol=1e-9), name
+        assert np.allclose(ds[f"{name}_phase_deg"], phase_deg(ds[name], "omega_i"), rtol=0, atol=1e-9), name
