@@ -4,6 +4,7 @@ import ast
 import os
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import papermill
@@ -214,9 +215,12 @@ def test_a_killed_run_leaves_no_half_executed_chapter(tmp_path):
             os.killpg(proc.pid, signal.SIGKILL)
     assert not (chapters / "tv.ipynb").exists()
     assert not (tmp_path / "results" / "time_validation.nc").exists()
+    sockets = lambda: list(Path(tempfile.gettempdir()).glob(f"xr3-kernel-{proc.pid}-*"))
+    assert sockets()                                                     # the killed runner's kernel sockets
     runner.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1}, output=chapters / "tv.ipynb",
                results_dir=tmp_path / "results")                         # the next run clears the debris
     assert [p.name for p in chapters.iterdir()] == ["tv.ipynb"]
+    assert not sockets()
 
 
 def test_an_unwritable_results_folder_is_one_line_before_running(tmp_path):

@@ -93,11 +93,14 @@ def run(study: str, params: dict | None = None, *, output: Path | None = None,
     _sweep_partials(output.parent)
     fd, scratch = tempfile.mkstemp(prefix=f".{study}.{os.getpid()}.", suffix=".partial.ipynb", dir=output.parent)
     os.close(fd)
-    sockets = tempfile.mkdtemp(prefix="xr3-kernel-")
+    sockets = tempfile.mkdtemp(prefix=f"{_SOCKETS}{os.getpid()}-")
     try:
         papermill.execute_notebook(str(_path(study)), scratch, parameters=params, cwd=str(ROOT),
                                    kernel_name="python3", progress_bar=False, log_output=log_output,
-                                   kernel_manager_class=_kernel_manager(sockets))
+                                   kernel_manager_class=_kernel_manager(sockets),
+                                   # every output is in and the dataset closed when the last cell returns: a
+                                   # graceful shutdown would only wait 0.6 s more for the kernel to exit
+                                   shutdown_kernel="immediate")
         _stamp(scratch, study, params)
         os.replace(scratch, output)
         failed.unlink(missing_ok=True)
@@ -117,14 +120,23 @@ def run(study: str, params: dict | None = None, *, output: Path | None = None,
     return output
 
 
+#: Prefix of a run's kernel-socket folder in the temporary directory, followed by the runner's pid.
+_SOCKETS = "xr3-kernel-"
+
+
 def _sweep_partials(folder: Path) -> None:
-    """Remove the scratch notebooks of runs whose process is gone (killed before it could clean up)."""
-    for partial in folder.glob(".*.partial.ipynb"):
+    """Remove the scratch notebooks and kernel-socket folders of runs whose process is gone (killed before
+    it could clean up)."""
+    debris = [(p, p.name.split(".")[2]) for p in folder.glob(".*.partial.ipynb")]
+    debris += [(p, p.name[len(_SOCKETS):].split("-")[0]) for p in Path(tempfile.gettempdir()).glob(f"{_SOCKETS}*")]
+    for path, pid in debris:
         try:
-            pid = int(partial.name.split(".")[2])
-            os.kill(pid, 0)                  # still running: leave it
+            os.kill(int(pid), 0)             # still running: leave it
         except ProcessLookupError:
-            partial.unlink(missing_ok=True)
+            if path.is_dir():
+                shutil.rmtree(path, ignore_errors=True)
+            else:
+                path.unlink(missing_ok=True)
         except (ValueError, IndexError, PermissionError):
             pass
 
