@@ -47,6 +47,24 @@ def test_golden_comparison_fails_on_a_deliberate_change(executed):
         runner.compare_golden(changed, golden, "trim_table")
 
 
+def test_golden_comparison_holds_each_value_to_its_variables_scale():
+    """A value near zero is held to rtol of its variable's largest magnitude, a large one to its own digits."""
+    import xarray as xr
+    golden = xr.Dataset({"x": ("i", [1.0, 1e-6, -2.0]), "label": ("i", ["a", "b", "c"])})
+
+    def changed(i, by):
+        ds = golden.copy(deep=True)
+        ds["x"][i] = float(golden.x[i]) + by
+        return ds
+
+    runner.compare_golden(changed(1, 0.5e-7), golden, "trim_table")              # half of 1e-7 of |x| max = 2
+    for i, by in ((1, 3e-7), (0, 4e-7), (2, -5e-7)):
+        with pytest.raises(AssertionError, match="trim_table: x differs"):
+            runner.compare_golden(changed(i, by), golden, "trim_table")
+    with pytest.raises(AssertionError, match="missing: x"):
+        runner.compare_golden(golden.drop_vars("x"), golden, "trim_table")
+
+
 def test_reproduced_claims_stay_reproduced(executed):
     table = claims.evaluate(executed[0] / "results")
     expected = (runner.GOLDEN / "claims_reproduced.txt").read_text().split()

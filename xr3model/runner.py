@@ -333,22 +333,37 @@ def run_all(force: bool = False, log=print, jobs: int = 2) -> list[tuple[str, st
     return [(s, *done[s]) for s in available() if s in done]
 
 
-#: Relative tolerance of the golden comparison: 1e-7 where the computation is algebra and root finding,
-#: 1e-4 for the describing-function study, whose simulations integrate chaotic-looking transients to rtol 1e-8.
-GOLDEN_RTOL = {"describing_function": 1e-4}
+#: Relative tolerance of the golden comparison, of each value and of its variable's largest magnitude (so that
+#: a value passing through zero, or a residual that is zero but for rounding, is held to the rounding of the
+#: quantities it comes from, not to its own leading digits): 1e-7 where the computation is algebra, Riccati
+#: equations and root finding; 1e-5 for the step response, whose non-linear run is integrated by DOP853 to
+#: rtol 1e-10 and whose error series 2(a − b)/(a + b) between two nearly equal runs amplify the integrator's
+#: error by |a|/|a − b| (10³ for P̄b, more where z̈ passes zero); 1e-4 for the describing-function study, whose
+#: simulations integrate chaotic-looking transients to rtol 1e-8.
+GOLDEN_RTOL = {"time_validation": 1e-5, "describing_function": 1e-4}
 #: Attributes that change with the checkout, not with the physics.
 VOLATILE_ATTRS = ("git_commit", "environment_lock_sha256", "xr3model_version", "command", "inputs_sha256")
 
 
 def compare_golden(ds, golden, study: str) -> None:
     """Raise AssertionError (xarray.testing) unless ``ds`` matches ``golden`` to the study's tolerance."""
+    import numpy as np
     import xarray as xr
     rtol = GOLDEN_RTOL.get(study, 1e-7)
-    numeric = [v for v in golden.data_vars if golden[v].dtype.kind in "fciu"]
-    xr.testing.assert_allclose(ds[numeric], golden[numeric], rtol=rtol, atol=1e-12)
+    missing = sorted(set(golden.data_vars) - set(ds.data_vars))
+    if missing:
+        raise AssertionError(f"{study}: variables of the golden dataset missing: {', '.join(missing)}")
     for v in golden.data_vars:
-        if v not in numeric:
-            xr.testing.assert_equal(ds[v], golden[v])
+        try:
+            if golden[v].dtype.kind in "fciu":
+                values = np.abs(golden[v].values)
+                scale = float(values[np.isfinite(values)].max(initial=0.0))
+                xr.testing.assert_allclose(ds[v], golden[v], rtol=rtol, atol=max(rtol * scale, 1e-12))
+            else:
+                xr.testing.assert_equal(ds[v], golden[v])
+        except AssertionError as err:
+            raise AssertionError(f"{study}: {v} differs from the golden dataset (rtol {rtol:g} of the value and "
+                                 f"of its variable's largest magnitude)\n{err}") from None
 
 
 def regenerate_golden(work: Path, studies=None) -> list[Path]:
