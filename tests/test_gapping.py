@@ -26,8 +26,10 @@ def test_centred_gap_against_python_control(a):
 
 
 @pytest.mark.parametrize("bias", [-1.5, -0.4, 0.0, 0.3, 0.9, 1.2])
-def test_biased_gap_closed_form_against_quadrature(bias):
-    n1, mean = gap_describing_function(1.0, bias)
+@pytest.mark.parametrize("shape", ["scalar", "array"])
+def test_biased_gap_closed_form_against_quadrature(bias, shape):
+    n1, mean = gap_describing_function(1.0, bias) if shape == "scalar" else \
+        (float(v[0]) for v in gap_describing_function(np.array([1.0]), np.array([bias])))
     qmean, qn1 = first_harmonic(gap, 1.0, bias)
     assert float(n1) == pytest.approx(qn1.real, abs=1e-7) and abs(qn1.imag) < 1e-12
     assert float(mean) == pytest.approx(qmean, abs=1e-7)
@@ -35,6 +37,13 @@ def test_biased_gap_closed_form_against_quadrature(bias):
         assert float(n1) == 0.0 and float(mean) == 0.0               # no gap while the bias exceeds the swing
     if bias <= -1.0:
         assert float(n1) == pytest.approx(-1.0) and float(mean) == pytest.approx(-bias)
+
+
+@pytest.mark.parametrize("bias, slope", [(0.4, 0.0), (0.0, 0.0), (-0.4, -1.0)])
+def test_gap_at_zero_swing_is_the_local_slope(bias, slope):
+    """At a = 0 the element is g = max(0, −r) about r_0: its slope (0 on the seal, −1 in the gap) and g(r_0)."""
+    for n1, mean in (gap_describing_function(0.0, bias), gap_describing_function(np.zeros(1), np.full(1, bias))):
+        assert float(np.ravel(n1)[0]) == slope and float(np.ravel(mean)[0]) == max(0.0, -bias)
 
 
 def test_quadratic_damping_df_against_quadrature():

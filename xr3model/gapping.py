@@ -26,6 +26,7 @@ gives the Nyquist picture of the loop broken at the gap.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,12 +51,23 @@ def first_harmonic(f, amplitude: float, bias: float = 0.0, n: int = 4096):
 
 
 def gap_describing_function(amplitude, bias):
-    """(N_1, ḡ) of g = max(0, −r) for r = bias + a sin ψ, in closed form (module docstring)."""
+    """(N_1, ḡ) of g = max(0, −r) for r = bias + a sin ψ, in closed form (module docstring): floats for
+    scalar inputs (the bias iteration calls it some 10⁵ times in a chapter, where NumPy's per-call cost
+    was 60 % of the prediction time), arrays otherwise."""
+    if np.ndim(amplitude) == 0 and np.ndim(bias) == 0:
+        a, r0 = float(amplitude), float(bias)
+        s = min(max(r0 / a, -1.0), 1.0) if a > 0 else (-1.0 if r0 < 0 else 1.0)
+        return _gap_lines(a, r0, s, math.asin, math.sqrt)
     a = np.asarray(amplitude, dtype=float)
     r0 = np.asarray(bias, dtype=float)
     # sin β; at a = 0 the bias alone decides: never a gap (r_0 ≥ 0) or always one (r_0 < 0)
     s = np.where(a > 0, np.minimum(np.maximum(r0 / np.where(a > 0, a, 1.0), -1.0), 1.0), np.where(r0 < 0, -1.0, 1.0))
-    beta, c = np.arcsin(s), np.sqrt(1.0 - s * s)
+    return _gap_lines(a, r0, s, np.arcsin, np.sqrt)
+
+
+def _gap_lines(a, r0, s, arcsin, sqrt):
+    """N_1 and ḡ from s = sin β (with the ``arcsin`` and ``sqrt`` of floats or of arrays)."""
+    beta, c = arcsin(s), sqrt(1.0 - s * s)
     # at s = ±1 these are exactly 0 (the bias exceeds the swing: never a gap) and −1, −r_0 (always a gap)
     n1 = (beta - np.pi / 2 + s * c) / np.pi
     mean = (a * c - r0 * (np.pi / 2 - beta)) / np.pi
