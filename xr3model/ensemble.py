@@ -60,6 +60,7 @@ interpolated linearly within the step — and leaves the batch; the others go on
 from __future__ import annotations
 
 import dataclasses
+from concurrent.futures import Executor
 
 import numpy as np
 from scipy.integrate import RK23, RK45
@@ -349,14 +350,21 @@ def _wave_job(args):
     return wave_runs(p, amps, omegas, stats=stats, x0=x0, **kw), stats
 
 
-def wave_batches(jobs, *, workers: int = 2, **kw) -> tuple[list[list[dict]], dict]:
+def wave_batches(jobs, *, workers: int = 2, pool: Executor | None = None, **kw) -> tuple[list[list[dict]], dict]:
     """:func:`wave_runs` (keywords ``kw``) of several batches ``jobs`` = [(CraftParams, amplitudes_ft,
-    omegas_e, x0 or None), ...], e.g. one per speed, in ``workers`` processes.  Returns (the runs of each
-    batch, in order; the summed ``evaluations``, ``calls`` and ``steps``)."""
+    omegas_e, x0 or None), ...], e.g. one per speed, in ``pool`` or else in ``workers`` processes of their
+    own, the fastest speed first: the faster the craft, the stiffer its gap leak and the more steps its
+    batch takes (9 267, 13 306 and 23 943 at 10, 20 and 30 kts on the default grid), so the longest batch
+    does not start last.  Returns (the runs of each batch, in the order of ``jobs``; the summed
+    ``evaluations``, ``calls`` and ``steps``)."""
     args = [(p, a, w, x0, kw) for p, a, w, x0 in jobs]
-    if workers > 1 and len(args) > 1:
-        with local_workers(min(workers, len(args))) as pool:
-            done = list(pool.map(_wave_job, args))
+    order = sorted(range(len(args)), key=lambda i: -args[i][0].speed_kts)
+    if pool is None and workers > 1 and len(args) > 1:
+        with local_workers(min(workers, len(args))) as own:
+            return wave_batches(jobs, pool=own, **kw)
+    if pool is not None:
+        futures = {i: pool.submit(_wave_job, args[i]) for i in order}
+        done = [futures[i].result() for i in range(len(args))]
     else:
         done = [_wave_job(a) for a in args]
     stats = {k: sum(s.get(k, 0) for _, s in done) for k in ("evaluations", "calls", "steps")}

@@ -12,6 +12,7 @@ multiples of each speed's linear pitch frequency, so every speed is sampled acro
 from __future__ import annotations
 
 import dataclasses
+from concurrent.futures import Executor
 
 import numpy as np
 import xarray as xr
@@ -56,7 +57,7 @@ def predictions(p: CraftParams, amplitude_ft: float, omega_e: float, models=None
 
 def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, analysis_periods: int = 20,
                samples_per_period: int = 24, max_periods: int = 300, rel_change: float = 0.02,
-               workers: int = 2, start: str = "predicted") -> xr.Dataset:
+               workers: int = 2, pool: Executor | None = None, start: str = "predicted") -> xr.Dataset:
     """Simulations (``ensemble.wave_runs``: every run of one speed integrated together, each until its
     forced and self-excited pitch lines change by less than ``rel_change`` between two analysis windows,
     or ``max_periods``) and predictions over (speed_kts, amplitude_ft, omega_factor).
@@ -71,7 +72,8 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, a
     20 periods).  The start is meant to decide only how long a run takes to settle; on the default grid
     the forced lines of the two starts agree to well under the criterion, and a self-excited part that
     drifts slowly can pass the criterion from both sides a few percent apart (``benchmarks/nonlinear_waves.py``
-    prints both, run by run)."""
+    prints both, run by run).  The batches run in ``pool`` when one is given (an executor the caller shares
+    with other work), else in ``workers`` processes of their own."""
     if start not in START:
         raise ValueError(f"start={start!r}: valid are {', '.join(START)}")
     speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))
@@ -100,7 +102,7 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, a
         at_trim = lm.op.state[:, None]
         x0 = np.where(on, on_cycle(ex, c)[:, None], at_trim) if on.any() else at_trim
         jobs.append((params[s], a, f * wp[s], x0))
-    batches, _ = ensemble.wave_batches(jobs, workers=workers, analysis_periods=analysis_periods,
+    batches, _ = ensemble.wave_batches(jobs, workers=workers, pool=pool, analysis_periods=analysis_periods,
                                        samples_per_period=samples_per_period, max_periods=max_periods,
                                        rel_change=rel_change)
     for i, runs in enumerate(batches):

@@ -15,6 +15,7 @@ from .. import gapping, nonlinear_waves
 from ..params import CraftParams
 from ..settings import StudySettings, setting
 from ..study import finish
+from ..workers import pool as worker_pool
 
 
 @dataclass(frozen=True)
@@ -38,7 +39,7 @@ class Settings(StudySettings):
     start: str = setting("predicted", "", "where the wave runs start: on the calm-water cycle where the harmonic "
                          "balance predicts the self-excited part survives the wave and else at trim (predicted), "
                          "on the cycle wherever there is one (cycle), or at trim", choices=nonlinear_waves.START)
-    workers: int = setting(2, "1", "worker processes for the wave runs", lo=1, hi=256, integer=True)
+    workers: int = setting(2, "1", "worker processes for the wave runs, the calm-water cycles and the prediction curves", lo=1, hi=256, integer=True)
 
     def check(self):
         if self.max_periods < 10 + 2 * self.analysis_periods:
@@ -64,15 +65,21 @@ def gap_element(ratio) -> xr.Dataset:
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
+    """The four stages share one pool of ``s.workers`` processes: the calm-water cycles and the prediction
+    curves (22 s and 34 s alone at the defaults) run beside the wave runs (one batch per speed, 22–56 s),
+    instead of before and after them in this process."""
     element = gap_element(np.linspace(0.05, 3.0, 120))
-    calm = nonlinear_waves.calm_water(p, s.speeds_kts, window_s=s.lc_window_s, max_s=s.lc_max_s,
-                                      rel_change=s.rel_change)
-    runs = nonlinear_waves.experiment(p, s.speeds_kts, s.amplitudes_ft, s.omega_factors,
-                                      analysis_periods=s.analysis_periods, samples_per_period=s.samples_per_period,
-                                      max_periods=s.max_periods, rel_change=s.rel_change, workers=s.workers,
-                                      start=s.start)
-    curves = nonlinear_waves.df_curves(p, s.speeds_kts, s.amplitudes_ft, np.geomspace(0.6, 1.6, s.curve_points))
-    return finish(xr.merge([element, calm, runs, curves]), "describing_function", p, s)
+    with worker_pool(s.workers) as pool:
+        calm = pool.submit(nonlinear_waves.calm_water, p, s.speeds_kts, window_s=s.lc_window_s, max_s=s.lc_max_s,
+                           rel_change=s.rel_change)
+        curves = pool.submit(nonlinear_waves.df_curves, p, s.speeds_kts, s.amplitudes_ft,
+                             np.geomspace(0.6, 1.6, s.curve_points))
+        runs = nonlinear_waves.experiment(p, s.speeds_kts, s.amplitudes_ft, s.omega_factors,
+                                          analysis_periods=s.analysis_periods, samples_per_period=s.samples_per_period,
+                                          max_periods=s.max_periods, rel_change=s.rel_change, pool=pool,
+                                          start=s.start)
+        stages = [element, calm.result(), runs, curves.result()]
+    return finish(xr.merge(stages), "describing_function", p, s)
 
 
 def cycle_table(ds: xr.Dataset) -> pd.DataFrame:
