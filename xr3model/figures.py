@@ -117,7 +117,7 @@ FIGURES = (
     Figure("Listing 3", "Parametric eigenvalue solution (its printed outputs)", "root_locus",
            ("omega_n_rad_s", "zeta", "mode_eigenvalue_real", "draft_in", "theta_deg")),
     Figure("ch. V.E, VII.B", "The describing-function study proposed by the thesis", "describing_function",
-           ("n1_closed", "loop", "lc_pred_deg", "forced_deg", "df_deg"), anchored=False),
+           ("n1_closed", "gap_loop", "lc_pred_deg", "forced_deg", "df_deg"), anchored=False),
 )
 BY_KEY = {f.key: f for f in FIGURES}
 

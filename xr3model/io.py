@@ -82,7 +82,7 @@ ATTRS: dict[str, tuple[str, str]] = {
     "mean_gap_closed": ("mean gap per unit input amplitude, closed form", "1"),
     "mean_gap_numeric": ("mean gap per unit input amplitude, quadrature", "1"),
     "nyquist_omega": ("frequency of the loop broken at the gap", "rad s-1"),
-    "loop": ("G(j omega), seal immersion per ft of gap (complex)", "1"),
+    "gap_loop": ("G(j omega), the loop broken at the gap: seal immersion per ft of gap (complex)", "1"),
     # the claims table
     "claim_key": ("claim", ""),
     "thesis_value": ("the thesis's number", ""),
@@ -124,7 +124,7 @@ ATTRS: dict[str, tuple[str, str]] = {
     "lc_mismatch": ("harmonic-balance residual |1 - N_1 G(j omega*)| at the gap", "1"),
     "n1_centred_control": ("N_1 of the centred gap by python-control describing_function", "1"),
     "n1_centred_closed": ("N_1 of the centred gap, closed form", "1"),
-    "lc_loop": ("G(j omega*) at the predicted cycle (complex)", "1"),
+    "lc_gap_loop": ("G(j omega*), the loop broken at the gap, at the predicted cycle (complex)", "1"),
     "row": ("row of the minimal state matrix", ""),
     "col": ("column of the minimal state matrix", ""),
     # trim

@@ -191,5 +191,5 @@ def calm_water(base: CraftParams, speeds_kts, window_s: float = 30.0, max_s: flo
         out["lc_n1"][i] = n1
         out["lc_mismatch"][i] = abs(1 - n1 * at_cycle[i]) if n1 < 0 else np.nan
     data = {k: ("speed_kts", v) for k, v in out.items()}
-    data.update(lc_loop=("speed_kts", at_cycle), loop=(("speed_kts", "nyquist_omega"), loops))
+    data.update(lc_gap_loop=("speed_kts", at_cycle), gap_loop=(("speed_kts", "nyquist_omega"), loops))
     return xr.Dataset(data, coords={"speed_kts": speeds, "nyquist_omega": omega})

@@ -315,13 +315,13 @@ def nyquist_gap(ds: xr.Dataset, radius: float = 3.0):
     line = _squash(-np.geomspace(1, 1e6, 200))
     for ax, v in zip(axes.flat, ds.speed_kts.values):
         s = ds.sel(speed_kts=v)
-        g = _squash(s.loop.values)
+        g = _squash(s.gap_loop.values)
         g = np.where(np.abs(g) <= radius * 1.05, g, np.nan)
         ax.plot(g.real, g.imag, lw=1, label="G(jω), ω > 0")
         ax.plot(g.real, -g.imag, ":", color="C0", lw=0.7, label="ω < 0")
         ax.plot(line.real, line.imag, "r-", lw=3, alpha=0.4, label="1/N₁(a), a > r₀")
         if float(s.lc_n1) < 0:
-            gc = _squash(complex(s.lc_loop))
+            gc = _squash(complex(s.lc_gap_loop))
             ax.plot(gc.real, gc.imag, "ko", ms=4, label=f"G(jω*), ω* = {float(s.lc_pred_rad_s):.2f} rad/s")
             ax.plot(_squash(1 / float(s.lc_n1)).real, 0, "kx", ms=8, label="1/N₁ of the cycle")
         ax.axhline(0, color="grey", lw=0.6)
