@@ -173,13 +173,14 @@ def _parse_cell(source: str) -> ast.AST | None:
 def _imports(tree: ast.AST, module: str | None, is_package: bool, package_dir: Path) -> set[str]:
     """Every ``xr3model`` module an import statement in ``tree`` names (``module`` is where the tree lives,
     for relative imports; None for notebook code)."""
-    return _existing(_imported_names(tree, module, is_package), package_dir)
+    return _existing(_imported_names(ast.walk(tree), module, is_package), package_dir)
 
 
-def _imported_names(tree: ast.AST, module: str | None, is_package: bool) -> set[str]:
-    """Every dotted name an import statement in ``tree`` may load, relative ones made absolute."""
+def _imported_names(nodes, module: str | None, is_package: bool) -> set[str]:
+    """Every dotted name an import statement among ``nodes`` (a tree's, ``ast.walk``) may load, relative
+    ones made absolute."""
     found = set()
-    for node in ast.walk(tree):
+    for node in nodes:
         if isinstance(node, ast.Import):
             found.update(alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
@@ -256,10 +257,11 @@ def _scan(source: bytes, module: str, is_package: bool) -> tuple[frozenset, tupl
             tree = ast.parse(source)
         except SyntaxError:                            # hashed all the same; the run itself will say what is wrong
             return frozenset(), ()
-        strings = tuple(sorted({n.value for n in ast.walk(tree) if isinstance(n, ast.Constant)
+        nodes = list(ast.walk(tree))                   # walked once: the walk is most of a scan's cost
+        strings = tuple(sorted({n.value for n in nodes if isinstance(n, ast.Constant)
                                 and isinstance(n.value, str) and 0 < len(n.value) < 256 and "\n" not in n.value
                                 and not n.value.startswith(("/", "."))}))
-        _SCANS[key] = frozenset(_imported_names(tree, module, is_package)), strings
+        _SCANS[key] = frozenset(_imported_names(nodes, module, is_package)), strings
     return _SCANS[key]
 
 
