@@ -62,11 +62,20 @@ class RegularWave:
 
     def omega_e(self, p: CraftParams):
         """Encounter frequency (rad/s): a float, or an array for a batch of waves."""
-        return _float_or_array(waves.encounter_frequency(p, self.omega_i, p.speed_kts, self.heading_deg))
+        return self._of_craft(p)[0]
 
     def kx(self, p: CraftParams):
         """Along-hull wave number (1/ft): a float, or an array for a batch of waves."""
-        return _float_or_array(waves.hull_wavenumber_of(p, self.omega_i, self.heading_deg, self.hull_wavenumber))
+        return self._of_craft(p)[1]
+
+    def _of_craft(self, p: CraftParams):
+        """(ω_e, k_x) for the craft ``p``, computed once per craft: the right-hand side of a run asks for
+        them at every evaluation (13 and 3 µs each for a batch of 12, a tenth of a batched call)."""
+        memo = self.__dict__.setdefault("_memo", {})
+        if p not in memo:
+            memo[p] = (_float_or_array(waves.encounter_frequency(p, self.omega_i, p.speed_kts, self.heading_deg)),
+                       _float_or_array(waves.hull_wavenumber_of(p, self.omega_i, self.heading_deg, self.hull_wavenumber)))
+        return memo[p]
 
     def elevation(self, p: CraftParams, x_ft, t_s):
         """η(x, t) = A(t) sin(ω_e t + k_x x) (V-9), A(t) rising as a smoothstep over ``ramp_s``.
