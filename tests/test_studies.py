@@ -48,21 +48,29 @@ def test_golden_comparison_fails_on_a_deliberate_change(executed):
 
 
 def test_golden_comparison_holds_each_value_to_its_variables_scale():
-    """A value near zero is held to rtol of its variable's largest magnitude, a large one to its own digits."""
+    """A value near zero is held to rtol of its variable's RMS, a large one to its own digits; coordinates
+    and dimensions are held too."""
     import xarray as xr
-    golden = xr.Dataset({"x": ("i", [1.0, 1e-6, -2.0]), "label": ("i", ["a", "b", "c"])})
+    golden = xr.Dataset({"x": ("i", [1.0, 1e-6, -2.0]), "label": ("i", ["a", "b", "c"])},
+                        coords={"i": [0.5, 1.0, 2.0]})                    # RMS of x: 1.29
 
     def changed(i, by):
         ds = golden.copy(deep=True)
         ds["x"][i] = float(golden.x[i]) + by
         return ds
 
-    runner.compare_golden(changed(1, 0.5e-7), golden, "trim_table")              # half of 1e-7 of |x| max = 2
+    runner.compare_golden(changed(1, 0.5e-7), golden, "trim_table")              # below 1e-7 × 1.29
     for i, by in ((1, 3e-7), (0, 4e-7), (2, -5e-7)):
-        with pytest.raises(AssertionError, match="trim_table: x differs"):
+        with pytest.raises(AssertionError, match="trim_table: variable x differs"):
             runner.compare_golden(changed(i, by), golden, "trim_table")
     with pytest.raises(AssertionError, match="missing: x"):
         runner.compare_golden(golden.drop_vars("x"), golden, "trim_table")
+    with pytest.raises(AssertionError, match="coordinate i differs"):
+        runner.compare_golden(golden.assign_coords(i=[0.5, 1.0, 2.0 + 1e-8]), golden, "trim_table")
+    with pytest.raises(AssertionError, match="variable label differs"):
+        runner.compare_golden(golden.assign(label=("i", ["a", "b", "d"])), golden, "trim_table")
+    with pytest.raises(AssertionError, match="has dimensions"):
+        runner.compare_golden(golden.isel(i=[0, 1]), golden, "trim_table")
 
 
 def test_reproduced_claims_stay_reproduced(executed):

@@ -333,37 +333,44 @@ def run_all(force: bool = False, log=print, jobs: int = 2) -> list[tuple[str, st
     return [(s, *done[s]) for s in available() if s in done]
 
 
-#: Relative tolerance of the golden comparison, of each value and of its variable's largest magnitude (so that
-#: a value passing through zero, or a residual that is zero but for rounding, is held to the rounding of the
-#: quantities it comes from, not to its own leading digits): 1e-7 where the computation is algebra, Riccati
-#: equations and root finding; 1e-5 for the step response, whose non-linear run is integrated by DOP853 to
-#: rtol 1e-10 and whose error series 2(a − b)/(a + b) between two nearly equal runs amplify the integrator's
-#: error by |a|/|a − b| (10³ for P̄b, more where z̈ passes zero); 1e-4 for the describing-function study, whose
-#: simulations integrate chaotic-looking transients to rtol 1e-8.
+#: Relative tolerance of the golden comparison, of each value and of its variable's RMS magnitude (so that a
+#: value passing through zero, or a residual that is zero but for rounding, is held to the rounding of the
+#: quantities it comes from, not to its own leading digits; a norm-wise floor, as rounding bounds a matrix
+#: computation such as a Kalman gain): 1e-7 where the computation is algebra, Riccati equations and root
+#: finding; 1e-5 for the step response, whose non-linear run is integrated by DOP853 to rtol 1e-10 and whose
+#: error series 2(a − b)/(a + b) between two nearly equal runs amplify the integrator's error by |a|/|a − b|
+#: (10³ for P̄b, more where z̈ passes zero); 1e-4 for the describing-function study, whose simulations
+#: integrate chaotic-looking transients to rtol 1e-8.
 GOLDEN_RTOL = {"time_validation": 1e-5, "describing_function": 1e-4}
+#: Relative tolerance of the golden coordinates: grids and the frequencies computed from eigenvalues.
+GOLDEN_COORD_RTOL = 1e-9
 #: Attributes that change with the checkout, not with the physics.
 VOLATILE_ATTRS = ("git_commit", "environment_lock_sha256", "xr3model_version", "command", "inputs_sha256")
 
 
 def compare_golden(ds, golden, study: str) -> None:
-    """Raise AssertionError (xarray.testing) unless ``ds`` matches ``golden`` to the study's tolerance."""
+    """Raise AssertionError unless every data variable and coordinate of ``golden`` is in ``ds`` with the same
+    dimensions and values within the study's tolerance (``GOLDEN_RTOL``, ``GOLDEN_COORD_RTOL``)."""
     import numpy as np
-    import xarray as xr
     rtol = GOLDEN_RTOL.get(study, 1e-7)
-    missing = sorted(set(golden.data_vars) - set(ds.data_vars))
+    missing = sorted(set(golden.variables) - set(ds.variables))
     if missing:
         raise AssertionError(f"{study}: variables of the golden dataset missing: {', '.join(missing)}")
-    for v in golden.data_vars:
-        try:
-            if golden[v].dtype.kind in "fciu":
-                values = np.abs(golden[v].values)
-                scale = float(values[np.isfinite(values)].max(initial=0.0))
-                xr.testing.assert_allclose(ds[v], golden[v], rtol=rtol, atol=max(rtol * scale, 1e-12))
-            else:
-                xr.testing.assert_equal(ds[v], golden[v])
-        except AssertionError as err:
-            raise AssertionError(f"{study}: {v} differs from the golden dataset (rtol {rtol:g} of the value and "
-                                 f"of its variable's largest magnitude)\n{err}") from None
+    for v in golden.variables:
+        ours, theirs = ds[v].variable, golden[v].variable
+        coordinate = v in golden.coords
+        tol = GOLDEN_COORD_RTOL if coordinate else rtol
+        what = f"{study}: {'coordinate' if coordinate else 'variable'} {v}"
+        if ours.dims != theirs.dims or ours.shape != theirs.shape:
+            raise AssertionError(f"{what} has dimensions {dict(ours.sizes)}, the golden dataset {dict(theirs.sizes)}")
+        if theirs.dtype.kind in "fciu" and ours.dtype.kind in "fciu":
+            size = np.abs(theirs.values[np.isfinite(theirs.values)])
+            floor = tol * float(np.sqrt(np.mean(size ** 2))) if size.size else 0.0
+            np.testing.assert_allclose(ours.values, theirs.values, rtol=tol, atol=max(floor, 1e-12), equal_nan=True,
+                                       err_msg=f"{what} differs from the golden dataset (rtol {tol:g} of each value "
+                                               f"and of the variable's RMS, {floor:.3g})")
+        else:
+            np.testing.assert_array_equal(ours.values, theirs.values, err_msg=f"{what} differs from the golden dataset")
 
 
 def regenerate_golden(work: Path, studies=None) -> list[Path]:
