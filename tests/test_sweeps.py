@@ -65,6 +65,26 @@ def test_sweep_on_a_dask_cluster(tmp_path):
     assert list(ds.speed_kts.values) == [10, 30]
 
 
+def _describing_function_in(queue):
+    from xr3model import study
+    ds = study.run("describing_function", dict(speeds_kts=[20.0], amplitudes_ft=[0.2], omega_factors=[1.0],
+                                               analysis_periods=2, max_periods=50, curve_points=2, lc_window_s=1.0,
+                                               lc_max_s=2.0, workers=1))
+    queue.put(int(ds.sim_converged.sum()))
+
+
+def test_one_worker_runs_the_describing_function_chapter_in_a_daemonic_process():
+    """A dask worker is a daemonic process, which may start no process of its own: with one worker the chapter
+    runs its stages in place (``workers.InProcess``) instead of forking a pool."""
+    import multiprocessing
+    ctx = multiprocessing.get_context("fork")
+    queue = ctx.Queue()
+    worker = ctx.Process(target=_describing_function_in, args=(queue,), daemon=True)
+    worker.start()
+    worker.join(120)
+    assert worker.exitcode == 0 and queue.get(timeout=5) == 1
+
+
 def test_cli_sweep(tmp_path):
     out = subprocess.run([sys.executable, "-m", "xr3model.cli", "sweep", "trim_table", "-p", "weight_lbf", "6000,7000",
                           "-p", "speed_step_kts", "10.0", "-p", "sweep_weights_lbf", "[6500.0]", "--out", str(tmp_path),

@@ -69,7 +69,7 @@ from . import contact, forces, plenum, waves
 from .analysis import dominant_frequency, wave_lines
 from .params import CraftParams
 from .trim import trim
-from .workers import pool as local_workers
+from .workers import executor
 
 #: Embedded Runge–Kutta pairs (FSAL), their tableaux taken from scipy: Bogacki–Shampine 3(2) and
 #: Dormand–Prince 5(4).
@@ -352,20 +352,21 @@ def _wave_job(args):
 
 def wave_batches(jobs, *, workers: int = 2, pool: Executor | None = None, **kw) -> tuple[list[list[dict]], dict]:
     """:func:`wave_runs` (keywords ``kw``) of several batches ``jobs`` = [(CraftParams, amplitudes_ft,
-    omegas_e, x0 or None), ...], e.g. one per speed, in ``pool`` or else in ``workers`` processes of their
-    own, the fastest speed first: the faster the craft, the stiffer its gap leak and the more steps its
+    omegas_e, x0 or None), ...], e.g. one per speed, in the executor ``pool`` or else in ``workers``
+    processes of their own (in this process for one), the fastest speed first: the faster the craft, the stiffer its gap leak and the more steps its
     batch takes (9 267, 13 306 and 23 943 at 10, 20 and 30 kts on the default grid), so the longest batch
     does not start last.  Returns (the runs of each batch, in the order of ``jobs``; the summed
     ``evaluations``, ``calls`` and ``steps``)."""
-    args = [(p, a, w, x0, kw) for p, a, w, x0 in jobs]
-    order = sorted(range(len(args)), key=lambda i: -args[i][0].speed_kts)
-    if pool is None and workers > 1 and len(args) > 1:
-        with local_workers(min(workers, len(args))) as own:
+    if pool is None:
+        with executor(workers, len(jobs)) as own:
             return wave_batches(jobs, pool=own, **kw)
-    if pool is not None:
-        futures = {i: pool.submit(_wave_job, args[i]) for i in order}
+    args = [(p, a, w, x0, kw) for p, a, w, x0 in jobs]
+    futures = {i: pool.submit(_wave_job, args[i]) for i in sorted(range(len(args)), key=lambda i: -args[i][0].speed_kts)}
+    try:
         done = [futures[i].result() for i in range(len(args))]
-    else:
-        done = [_wave_job(a) for a in args]
+    except BaseException:
+        for f in futures.values():                      # a failed batch: the others are not waited for
+            f.cancel()
+        raise
     stats = {k: sum(s.get(k, 0) for _, s in done) for k in ("evaluations", "calls", "steps")}
     return [runs for runs, _ in done], stats

@@ -73,7 +73,7 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, a
     the forced lines of the two starts agree to well under the criterion, and a self-excited part that
     drifts slowly can pass the criterion from both sides a few percent apart (``benchmarks/nonlinear_waves.py``
     prints both, run by run).  The batches run in ``pool`` when one is given (an executor the caller shares
-    with other work), else in ``workers`` processes of their own."""
+    with other work), else in ``workers`` processes of their own (in this process for one)."""
     if start not in START:
         raise ValueError(f"start={start!r}: valid are {', '.join(START)}")
     speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))

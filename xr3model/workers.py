@@ -10,7 +10,7 @@ import signal
 import sys
 import threading
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor, Future, ProcessPoolExecutor
 
 #: How workers start: forked on Linux (no second import of the package; the worker's parent is the caller,
 #: which PR_SET_PDEATHSIG needs, and a forkserver would not give), spawned elsewhere.
@@ -21,6 +21,25 @@ def pool(workers: int) -> ProcessPoolExecutor:
     """``workers`` processes, each killed when the calling process dies (:func:`die_with_parent`)."""
     return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(START_METHOD),
                                initializer=die_with_parent, initargs=(os.getpid(),))
+
+
+class InProcess(Executor):
+    """An executor that runs each call at once, in this process: one worker needs no process of its own, and
+    a dask worker (a daemonic process) may not start any."""
+
+    def submit(self, fn, /, *args, **kwargs):
+        done = Future()
+        try:
+            done.set_result(fn(*args, **kwargs))
+        except BaseException as err:
+            done.set_exception(err)
+        return done
+
+
+def executor(workers: int, jobs: int) -> Executor:
+    """:func:`pool` of ``min(workers, jobs)`` processes, or :class:`InProcess` when that is one."""
+    n = min(workers, jobs)
+    return pool(n) if n > 1 else InProcess()
 
 
 def die_with_parent(parent: int) -> None:

@@ -15,7 +15,7 @@ from .. import gapping, nonlinear_waves
 from ..params import CraftParams
 from ..settings import StudySettings, setting
 from ..study import finish
-from ..workers import pool as worker_pool
+from ..workers import executor
 
 
 @dataclass(frozen=True)
@@ -65,11 +65,11 @@ def gap_element(ratio) -> xr.Dataset:
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
-    """The four stages share one pool of ``s.workers`` processes: the calm-water cycles and the prediction
-    curves (22 s and 34 s alone at the defaults) run beside the wave runs (one batch per speed, 22–56 s),
-    instead of before and after them in this process."""
+    """The calm-water cycles, the prediction curves (22 s and 34 s alone at the defaults) and the wave runs
+    (one batch per speed, 22–56 s) share one pool of ``s.workers`` processes (this process for one); the
+    gap element and the runs' own predictions and starts are computed here."""
     element = gap_element(np.linspace(0.05, 3.0, 120))
-    with worker_pool(s.workers) as pool:
+    with executor(s.workers, 2 + len(s.speeds_kts)) as pool:
         calm = pool.submit(nonlinear_waves.calm_water, p, s.speeds_kts, window_s=s.lc_window_s, max_s=s.lc_max_s,
                            rel_change=s.rel_change)
         curves = pool.submit(nonlinear_waves.df_curves, p, s.speeds_kts, s.amplitudes_ft,
