@@ -158,15 +158,16 @@ def test_margins_against_the_loop_transfer_function_by_hand(designs, speed):
 
 def test_the_loops_zero_at_steady_state_is_no_phase_crossover(designs):
     """The gyro and the accelerometer read a rate and an acceleration, so P(0) = 0 and L(0) = 0. python-control
-    reports ω = 0 as a phase crossover at L's rounding error; at 35 kts (the schedule held beyond its last
-    design) it is the only one, and the gain margin is infinite, not 1/|rounding error|."""
+    reports ω = 0 as a phase crossover where L's rounding error comes out negative (on this machine at 35 kts,
+    the schedule held beyond its last design, the only one); the gain margin is over the crossovers at ω > 0
+    (infinite when there is none), not 1/|rounding error|."""
     plant = rc.actuated_plant(FIN.replace(speed_kts=35.0))
     p0 = plant.c_y @ np.linalg.solve(-plant.a, plant.b)                                 # P(0) = C (0 I − A)⁻¹ B
     assert np.abs(p0).max() < 1e-12 * np.abs(plant.c_y).max() * np.abs(np.linalg.inv(plant.a)).max()
     sched = rc.Schedule((10.0, 20.0, 30.0), tuple(designs[v] for v in (10.0, 20.0, 30.0)))
     lt = rc.loop_transfer(plant, sched.at(35.0))
     gm, _, _, wpc, _, _ = (np.atleast_1d(v) for v in control.stability_margins(lt, returnall=True))
-    assert 0.0 in wpc and 1 / gm[wpc == 0.0].max() < rc.ZERO_LOOP
+    assert all(1 / g < rc.ZERO_LOOP for g, w in zip(gm, wpc) if w == 0.0)
     finite = [abs(20 * np.log10(g)) for g, w in zip(gm, wpc) if w > 0]
     assert rc.margins(lt)["gain_margin_db"] == (min(finite) if finite else np.inf)
 

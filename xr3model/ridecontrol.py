@@ -590,21 +590,21 @@ def sensitivities(plant: Plant, m: ControllerMatrices):
     return control.feedback(control.ss([], [], [], 1.0), lt), control.feedback(lt, 1)
 
 
-#: |L| below which a phase crossover is a zero of the loop, not a crossing (a gain margin above 160 dB). The
-#: gyro and the accelerometer read a rate and an acceleration, so P(0) = 0 and L(0) = 0; python-control
-#: evaluates L(0) to its rounding error (1e-14 to 1e-12) and reports ω = 0 as a phase crossover whose "gain
-#: margin" of 220–280 dB moves by 20 dB from one CPU to another.
+#: |L(0)| below which the loop's steady state is its zero, not a phase crossover (a gain margin above 160 dB).
+#: The gyro and the accelerometer read a rate and an acceleration, so P(0) = 0 and L(0) = 0; python-control
+#: evaluates L(0) to its rounding error (1e-14 to 1e-12) and, where that comes out negative, reports ω = 0 as
+#: a phase crossover whose "gain margin" of 220–280 dB moves by 20 dB from one CPU to another.
 ZERO_LOOP = 1e-8
 
 
 def margins(lt: control.StateSpace) -> dict:
     """Gain, phase and delay margins of the loop ``lt`` from ``control.stability_margins`` (every crossing):
-    the smallest gain change either way (dB) over the phase crossovers where |L| > ``ZERO_LOOP``, the
+    the smallest gain change either way (dB) over the phase crossovers (ω = 0 only where |L(0)| > ``ZERO_LOOP``), the
     smallest |phase margin| (wrapped to ±180°), the smallest delay that reaches −1 at some gain crossover
     (the lag Δφ = (∠L + 180°) mod 360° over ω), and the stability margin min |1 + L|."""
     gm, pm, sm, wpc, wgc, wms = (np.atleast_1d(np.asarray(v, dtype=float))
                                  for v in control.stability_margins(lt, returnall=True))
-    crossing = np.isfinite(gm) & (gm > 0) & (gm < 1 / ZERO_LOOP)
+    crossing = np.isfinite(gm) & (gm > 0) & ~((wpc == 0) & (gm >= 1 / ZERO_LOOP))
     gm_db = np.abs(20 * np.log10(gm[crossing]))
     crossings = wgc[np.isfinite(wgc) & (wgc > 0)]
     phases = np.array([np.degrees(np.angle(complex(np.ravel(lt(1j * w))[0]))) for w in crossings])
