@@ -69,12 +69,13 @@ class RegularWave:
         return self._of_craft(p)[1]
 
     def _of_craft(self, p: CraftParams):
-        """(ω_e, k_x) for the craft ``p``, computed once per craft: the right-hand side of a run asks for
-        them at every evaluation (13 and 3 µs each for a batch of 12, a tenth of a batched call)."""
+        """(ω_e, k_x) for the craft ``p``, computed once per craft (read-only arrays for a batch): the right-hand
+        side of a run asks for them at every evaluation (13 and 3 µs for a batch of 12, 5 % of a batched call)."""
         memo = self.__dict__.setdefault("_memo", {})
         if p not in memo:
-            memo[p] = (_float_or_array(waves.encounter_frequency(p, self.omega_i, p.speed_kts, self.heading_deg)),
-                       _float_or_array(waves.hull_wavenumber_of(p, self.omega_i, self.heading_deg, self.hull_wavenumber)))
+            memo[p] = tuple(_read_only(_float_or_array(v)) for v in (
+                waves.encounter_frequency(p, self.omega_i, p.speed_kts, self.heading_deg),
+                waves.hull_wavenumber_of(p, self.omega_i, self.heading_deg, self.hull_wavenumber)))
         return memo[p]
 
     def elevation(self, p: CraftParams, x_ft, t_s):
@@ -124,6 +125,13 @@ def hull_terms(p: CraftParams, sea, t_s):
 
 def _float_or_array(v):
     return float(v) if np.ndim(v) == 0 else np.asarray(v, dtype=float)
+
+
+def _read_only(v):
+    if isinstance(v, np.ndarray):
+        v = v.copy()
+        v.setflags(write=False)
+    return v
 
 
 def stations(p: CraftParams) -> np.ndarray:
