@@ -55,3 +55,16 @@ def test_cf_attributes_are_machine_readable_by_cf_xarray():
         for name in list(ds.data_vars) + list(ds.coords):
             if ds[name].dtype.kind in "fciu":
                 assert ds[name].attrs["units"], name
+
+
+def test_complex_variables_round_trip_with_infinite_and_nan_parts(tmp_path):
+    """Complex values are stored as real and imaginary parts and joined on reading, each part kept as it
+    was (an infinite imaginary part must not turn the real part into NaN, as real + 1j·inf would)."""
+    g = np.array([[1 - 2j, complex(3.0, np.inf)], [complex(np.nan, 1.0), complex(-np.inf, 0.0)]])
+    ds = io.annotate(xr.Dataset({"gap_loop": (("speed_kts", "nyquist_omega"), g)},
+                                coords={"speed_kts": [10.0, 20.0], "nyquist_omega": [1.0, 2.0]}))
+    back = io.open_dataset(io.write_netcdf(ds, tmp_path / "c.nc")).gap_loop
+    assert back.dtype == complex and back.dims == ("speed_kts", "nyquist_omega")
+    np.testing.assert_array_equal(back.values.real, g.real)
+    np.testing.assert_array_equal(back.values.imag, g.imag)
+    assert back.attrs["units"] == "1" and "complex_part" not in back.attrs

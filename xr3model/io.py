@@ -515,7 +515,9 @@ def open_dataset(path: str | os.PathLike) -> xr.Dataset:
         base = ds[name].attrs["complex_of"]
         imag = ds[f"{base}_imag"]
         attrs = {k: v for k, v in ds[name].attrs.items() if k not in ("complex_part", "complex_of")}
-        joined = ds[name] + 1j * imag
+        data = ds[name].values.astype(complex)          # parts set apart: real + 1j·inf would make the real part NaN
+        data.imag = imag.transpose(*ds[name].dims).values
+        joined = ds[name].copy(data=data)
         joined.attrs = attrs
         ds[base] = joined
         ds = ds.drop_vars([name, f"{base}_imag"])
