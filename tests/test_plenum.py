@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from xr3model import CraftParams, thesis
-from xr3model.plenum import equilibrium_pressure, gauge_pressure, mass_flow, plenum_mass
+from xr3model.plenum import clearance, equilibrium_pressure, gauge_pressure, mass_flow, plenum_mass
 
 
 def test_pbbar_matches_the_table(params):
@@ -39,3 +39,14 @@ def test_adiabatic_mass_inverts_the_pressure_law(params):
         assert gauge_pressure(params, mb, vb) == pytest.approx(pb, rel=1e-12)   # (II-8, II-9)
     # at zero gauge pressure the plenum holds ambient air: M = rho_a V
     assert plenum_mass(params, 0.0, 300.0) == pytest.approx(params.rhoa_slug_ft3 * 300.0)
+
+
+def test_clearance_is_the_plenum_volume_left_above_five_percent_of_nominal(params):
+    """(II-6, II-7) by hand: V_n − A_b (L_d + X_cg tan θ), less A_b η̄_c for a wave inside the cushion,
+    less 0.05 V_n; zero exactly where the draft leaves 5 % of V_n."""
+    p = params
+    draft, theta, wave = 0.7, np.radians(1.2), np.array([0.0, 0.1, -0.2])
+    by_hand = p.vn_ft3 - p.ab_ft2 * (draft + p.xcg_ft * np.tan(theta)) - p.ab_ft2 * wave - 0.05 * p.vn_ft3
+    np.testing.assert_allclose(clearance(p, draft, theta, wave), by_hand, rtol=1e-14)
+    flooded = (0.95 * p.vn_ft3 / p.ab_ft2)                                        # level keel: V_b = 0.05 V_n
+    assert clearance(p, flooded, 0.0) == pytest.approx(0.0, abs=1e-9 * p.vn_ft3)

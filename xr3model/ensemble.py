@@ -119,9 +119,10 @@ class Batch:
         self.calls += 1
         return forces.derivative(self.p, x, sea=self.sea, t_s=tau / self.rate) / self.rate
 
-    def clearance(self, x: np.ndarray) -> np.ndarray:
-        """V_b − 0.05 V_n (ft³): the model holds while it is positive."""
-        return plenum.plenum_volume(self.p, x[0] + self.p.zs_ft, x[2]) - 0.05 * self.p.vn_ft3
+    def clearance(self, tau: float, x: np.ndarray) -> np.ndarray:
+        """``plenum.clearance`` (ft³) of every run at phase ``tau``: the model holds while it is positive."""
+        cushion = contact.hull_terms(self.p, self.sea, tau / self.rate)[0]
+        return plenum.clearance(self.p, x[0] + self.p.zs_ft, x[2], cushion)
 
     def report(self, stats: dict | None) -> None:
         """Add this batch's ``evaluations``, ``calls`` and ``steps`` to ``stats`` (if not None)."""
@@ -155,7 +156,7 @@ class Batch:
         tau = first
         with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
             k[last] = self.rate_of_change(tau, self.x)
-            g0 = self.clearance(self.x)
+            g0 = self.clearance(tau, self.x)
             for i in range(n_samples):
                 end = first + (i + 1) * h_sample
                 while tau < end:
@@ -169,7 +170,7 @@ class Batch:
                     k[last] = live * self.rate_of_change(tau + h, x1)
                     scale = tol * (_SCALE + np.maximum(np.abs(x), np.abs(x1)))
                     err = np.sqrt(np.mean((h * (e @ k.reshape(last + 1, -1)).reshape(x.shape) / scale) ** 2, axis=0))
-                    g1 = self.clearance(x1)
+                    g1 = self.clearance(tau + h, x1)
                     bad = (live > 0) & ~(np.all(np.isfinite(x1), axis=0) & np.isfinite(err))
                     if bad.any() and h > _H_MIN * h_sample:
                         self.h, k[last] = h / 4, k[0]         # a stage left the model (V_b ≤ 0): a shorter step

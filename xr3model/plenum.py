@@ -15,6 +15,17 @@ def plenum_volume(p: CraftParams, draft_ft, theta_rad):
     return p.vn_ft3 - p.ab_ft2 * (draft_ft + p.xcg_ft * np.tan(theta_rad))
 
 
+#: The model holds while the plenum keeps this fraction of its nominal volume V_n: below it the wave reaches
+#: the plenum roof, outside ch. II.
+MIN_VOLUME_FRACTION = 0.05
+
+
+def clearance(p: CraftParams, draft_ft, theta_rad, cushion_wave_ft=0.0):
+    """V_b − A_b η̄_c − 0.05 V_n (ft³): the plenum volume left, less what a wave inside the cushion displaces
+    (mean height ``cushion_wave_ft``, ``contact.hull_terms``), above the model's limit; it holds while > 0."""
+    return plenum_volume(p, draft_ft, theta_rad) - p.ab_ft2 * np.asarray(cushion_wave_ft) - MIN_VOLUME_FRACTION * p.vn_ft3
+
+
 def gauge_pressure(p: CraftParams, mb_slug, vb_ft3):
     """Plenum gauge pressure P̄_b = P_a (M_b / (V_b ρ_a0))^Γ − P_a (II-8, II-9)."""
     return p.pa_lbf_ft2 * ((mb_slug / (vb_ft3 * p.rhoa_slug_ft3)) ** p.gamma - 1.0)

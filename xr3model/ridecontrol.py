@@ -66,7 +66,7 @@ import numpy as np
 import scipy.linalg
 from scipy import special
 
-from . import forces, forcing, plenum, seaway, spectra, waves
+from . import contact, forces, forcing, plenum, seaway, spectra, waves
 from .linear import LinearModel, linearize
 from .params import CraftParams
 from .trim import trim
@@ -703,7 +703,9 @@ def closed_loop_runs(p: CraftParams, c: DigitalController, seas, *, actuator: Ac
     variance n²/(2 dt) per sample) at each step, updates its estimator (fed the command the fin was
     actually given) and holds δ_c over the step; the servo moves the fin toward the command
     clipped to ±``deflection_limit``, at no more than ``rate_limit``.  The linear runs see the same sea
-    through ``forcing.state_forcing`` and the same controller without the limits.
+    through ``forcing.state_forcing`` and the same controller without the limits.  A non-linear run counts
+    (``ok``) until ``plenum.clearance``, the wave inside the cushion included, stops being positive or its
+    state stops being finite.
 
     Returns per run (axis ``run``: sea-major, then model (non-linear, linear), then loop (open,
     closed)) the statistics over [settle_s, settle_s + duration_s] and, when ``keep_s`` > 0, the last
@@ -798,8 +800,8 @@ def closed_loop_runs(p: CraftParams, c: DigitalController, seas, *, actuator: Ac
             xl = xl + dt_s / 6 * (l1 + 2 * l2 + 2 * l3 + l4)
             xh = phi @ xh + gy @ y + gu @ cmd[None, :]
             xhl = phi @ xhl + gy @ yl + gu @ cmdl[None, :]
-            vb = plenum.plenum_volume(p, x[0] + p.zs_ft, x[2])
-            ok &= np.isfinite(vb) & (vb > 0.05 * p.vn_ft3) & np.all(np.isfinite(x), axis=0)
+            room = plenum.clearance(p, x[0] + p.zs_ft, x[2], contact.hull_terms(p, tab, t + dt_s)[0])
+            ok &= (room > 0) & np.all(np.isfinite(x), axis=0)
         k0 += steps
     window = slice(int(round(settle_s / dt_s)), n_steps)
     r0 = float(forces.end_drafts(p, op.draft_ft, op.theta_rad)[0])

@@ -266,8 +266,8 @@ def nonlinear_run(p: CraftParams, op, sea: IrregularSea, duration_s: float, dt_s
                 return np.where(ok, forces.derivative(p, xx, sea=tab, t_s=t), 0.0)
 
         def record(k, t, xx, tab=tab, k0=k0):
-            vb = plenum.plenum_volume(p, xx[0] + p.zs_ft, xx[2]) - p.ab_ft2 * np.asarray(contact.hull_terms(p, tab, t)[0])
-            ok[:] &= np.isfinite(vb) & (vb > 0.05 * p.vn_ft3) & np.all(np.isfinite(xx), axis=0)
+            room = plenum.clearance(p, xx[0] + p.zs_ft, xx[2], contact.hull_terms(p, tab, t)[0])
+            ok[:] &= (room > 0) & np.all(np.isfinite(xx), axis=0)
             sample(k0 + k, tab, t, xx)
         x = _rk4(rhs, x, k0 * dt_s, dt_s, steps, lambda k, t, xx: record(k, t, xx) if k > 0 or k0 == 0 else None)
         k0 += steps

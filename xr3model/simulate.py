@@ -149,7 +149,7 @@ def wave_run(p: CraftParams, sea, *, settle_periods: int = 30, analysis_periods:
     time = np.linspace(0.0, n_per * period, n_per * samples_per_period + 1)
 
     def plenum_contact(t, x):
-        return plenum.plenum_volume(p, x[0] + p.zs_ft, x[2]) - 0.05 * p.vn_ft3
+        return plenum.clearance(p, x[0] + p.zs_ft, x[2], contact.hull_terms(p, sea, t)[0])
     plenum_contact.terminal = True
 
     sol = solve_ivp(lambda t, x: forces.derivative(p, x, sea=sea, t_s=t), (0.0, time[-1]), op.state, t_eval=time,
