@@ -166,6 +166,16 @@ def test_integer_ranges_give_ints():
         sweeps.plan("time_validation", {"n_fans": "4:6:4"})
 
 
+@pytest.mark.parametrize("workers", [0, -1, 1.5])
+def test_a_worker_count_below_one_is_refused(tmp_path, workers, capsys):
+    with pytest.raises(ValueError, match=rf"workers={workers!r} must be a whole number >= 1"):
+        sweeps.sweep("time_validation", {"speed_kts": "10,30"}, out_dir=tmp_path, workers=workers, progress=False)
+    assert list(tmp_path.iterdir()) == []                                       # nothing written
+    with pytest.raises(SystemExit):
+        cli.main(["sweep", "time_validation", "-p", "speed_kts", "10,30", "--workers", str(workers)])
+    assert "argument --workers: " in capsys.readouterr().err
+
+
 def test_repeated_values_are_refused_up_front():
     with pytest.raises(ValueError, match="speed_kts='10,10.0' repeats the value 10"):
         sweeps.plan("time_validation", {"speed_kts": "10,10.0"})

@@ -150,7 +150,7 @@ def _positive_int(text: str) -> int:
     except ValueError:
         value = 0
     if value < 1:
-        raise argparse.ArgumentTypeError(f"--jobs={text!r} must be a whole number >= 1")
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number >= 1")
     return value
 
 
@@ -186,7 +186,7 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("study")
     w.add_argument("-p", nargs=2, action="append", default=[], metavar=("NAME", "VALUES"),
                    help="a,b,c lists values; start:stop:n gives n values; a single value is held fixed")
-    w.add_argument("--workers", type=int, default=2, help="local worker processes (default 2)")
+    w.add_argument("--workers", type=_positive_int, default=2, help="local worker processes (default 2)")
     w.add_argument("--scheduler", default=None, metavar="ADDRESS", help="run on a dask.distributed scheduler instead")
     w.add_argument("--out", type=Path, default=None, metavar="DIR", help="folder of the sweep (default results/sweeps)")
     w.set_defaults(func=_sweep)

@@ -141,6 +141,8 @@ def sweep(study: str, settings: dict, *, out_dir: Path | None = None, workers: i
     effective parameters, fixed ones and defaults included, the notebook, the package source the study
     imports and the environment lock: the ``inputs_sha256`` the study records) is the one of this run.
     """
+    if isinstance(workers, bool) or int(workers) != workers or workers < 1:
+        raise ValueError(f"workers={workers!r} must be a whole number >= 1 (1: one point after another)")
     swept, points, fixed = plan(study, settings)
     if not swept:
         raise runner.StudyError("a sweep needs at least one parameter with several values (a,b,c or start:stop:n)")
