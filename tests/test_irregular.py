@@ -126,9 +126,12 @@ def test_sampling_std_against_many_realisations():
 
 @pytest.mark.parametrize("heading", [180.0, 0.0])
 def test_linear_model_in_time_gives_the_spectral_rms(heading):
-    """The linear model integrated in time (RK4) in a random-phase sea: its RMS is the realised sea's
-    component RMS to 0.5 % (the time integration against the frequency-domain algebra) and the spectral
-    RMS within 3 sampling standard deviations."""
+    """The linear model integrated in time (RK4) in a random-phase sea: its pitch history is the realised sea's
+    components' steady responses superposed (``seaway.component_series`` of the transfer function) to 0.5 %
+    RMS — the time integration against the frequency-domain algebra, phase by phase (measured: 0.08 % and
+    0.03 %) — and its RMS is the spectral RMS within 3 sampling standard deviations.  (A 200 s record does
+    not reach the components' ensemble RMS (Σ c²/2)^½: components of close encounter frequencies beat,
+    and leave it 2.3 % and 1.6 % off.)"""
     p = CraftParams(speed_kts=15.0, fin_area_ft2=5.0)
     lm = linearize(trim(p))
     sea = seaway.realise("jonswap", 0.375, TP, 3.3, heading, seed=11, n_components=150, ramp_s=10.0)
@@ -137,8 +140,10 @@ def test_linear_model_in_time_gives_the_spectral_rms(heading):
     tfc = irregular.transfer_functions(p, sea.omega_i, 15.0, heading, wave_forcings=("relative",)).isel(
         forcing=0, heading_deg=0, speed_kts=0)
     c = sea.amplitude_ft * np.abs(tfc.tf_pitch.values)
-    sim = np.sqrt(np.mean(run["theta_rad"][keep, 0] ** 2))
-    assert sim == pytest.approx(np.sqrt(np.sum(c**2) / 2), rel=0.05)
+    theta = run["theta_rad"][keep, 0]
+    steady = seaway.component_series(sea, p, tfc.tf_pitch.values, run["time_s"][keep])
+    assert np.sqrt(np.mean((theta - steady) ** 2)) < 0.005 * np.sqrt(np.mean(steady ** 2))
+    sim = np.sqrt(np.mean(theta ** 2))
     wi = np.geomspace(0.3, 12.0, 4000)
     tf = irregular.transfer_functions(p, wi, 15.0, heading, wave_forcings=("relative",)).isel(forcing=0, heading_deg=0,
                                                                                               speed_kts=0)
