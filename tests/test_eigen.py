@@ -60,3 +60,18 @@ def test_fin_coefficients_against_the_jacobian():
 def test_no_fin_is_the_thesis_model():
     a = linearize(trim(CraftParams())).a
     assert a[1, 1] == a[1, 3] == a[3, 1] == a[3, 3] == 0.0
+
+
+def test_pitch_unstable_speed_against_a_root_of_the_growth_rate():
+    """The chapter's instability speed, interpolated on its 0.5-kt grid, against brentq on the pitch mode's
+    real part of the linearised model at each speed (no grid): within a tenth of the grid step."""
+    from scipy.optimize import brentq
+    from xr3model import study
+    from xr3model.chapters.root_locus import pitch_unstable_speed
+    grid = {"speed_max_kts": 12.0, "xcp_values_ft": [0.4], "fin_areas_ft2": [0.0], "cla_values": [1.5]}
+    p, ds = study.resolve("root_locus", grid)[0], study.run("root_locus", grid)
+
+    def growth(v):
+        return {m.name: m for m in linearize(trim(p.replace(speed_kts=v))).modes()}["pitch"].eigenvalue.real
+
+    assert pitch_unstable_speed(ds, p) == pytest.approx(brentq(growth, 5.0, 12.0, xtol=1e-6), abs=0.05)

@@ -58,6 +58,14 @@ def run(p: CraftParams, s: Settings) -> xr.Dataset:
     return finish(ds, "root_locus", p, s)
 
 
+def pitch_unstable_speed(ds: xr.Dataset, p: CraftParams) -> float:
+    """The lowest speed (kt) at which the pitch mode's growth rate turns positive for the craft ``p`` (its
+    X_cp and C_la) with the smallest fin area of the grid; NaN where it never does."""
+    g = ds.growth_rate_s.sel(mode="pitch", xcp_ft=p.xcp_ft, fin_area_ft2=float(ds.fin_area_ft2.min()), cla=p.cla)
+    crossings = zero_crossings(ds.speed_kts, g)
+    return float(crossings[0]) if len(crossings) else float("nan")
+
+
 def stability_boundaries(ds: xr.Dataset, cla: float) -> pd.DataFrame:
     """Per X_cp and fin area: the speeds where the pitch mode's growth rate changes sign, its largest
     growth rate and the doubling time there."""
