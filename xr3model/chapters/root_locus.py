@@ -66,6 +66,22 @@ def pitch_unstable_speed(ds: xr.Dataset, p: CraftParams) -> float:
     return float(crossings[0]) if len(crossings) else float("nan")
 
 
+def pitch_frequencies(ds: xr.Dataset, p: CraftParams) -> dict[str, float]:
+    """The linear pitch ω_n (rad/s) the chapter's prose quotes, at the craft's X_cp with the smallest fin area:
+    at the grid's first and last speeds (``first_kts``, ``last_kts`` say which), at 10 and 20 kts (beside
+    Loads and Motions; NaN off the grid) and without planing (C_la = 0, constant over speed: its mean; NaN
+    when the grid lacks it)."""
+    wn = ds.omega_n_rad_s.sel(mode="pitch", xcp_ft=p.xcp_ft, fin_area_ft2=float(ds.fin_area_ft2.min()))
+    planing = wn.sel(cla=p.cla)
+    speeds = ds.speed_kts.values
+
+    def at(v):
+        return float(planing.sel(speed_kts=v)) if v in speeds else float("nan")
+    return {"first_kts": float(speeds[0]), "first": float(planing[0]), "last_kts": float(speeds[-1]),
+            "last": float(planing[-1]), "at_10kts": at(10.0), "at_20kts": at(20.0),
+            "no_planing": float(wn.sel(cla=0.0).mean()) if 0.0 in ds.cla.values else float("nan")}
+
+
 def stability_boundaries(ds: xr.Dataset, cla: float) -> pd.DataFrame:
     """Per X_cp and fin area: the speeds where the pitch mode's growth rate changes sign, its largest
     growth rate and the doubling time there."""
