@@ -52,9 +52,9 @@ def first_harmonic(f, amplitude: float, bias: float = 0.0, n: int = 4096):
 
 def gap_describing_function(amplitude, bias):
     """(N_1, ḡ) of g = max(0, −r) for r = bias + a sin ψ, in closed form (module docstring): floats for
-    scalar inputs (the bias iteration calls it some 10⁵ times in a chapter, where NumPy's per-call cost
-    was 60 % of the prediction time), arrays otherwise."""
-    if np.ndim(amplitude) == 0 and np.ndim(bias) == 0:
+    float or int inputs (the bias iteration calls it some 10⁵ times in a chapter, where NumPy's per-call
+    cost was 60 % of the prediction time), arrays otherwise (0-d for 0-d arrays)."""
+    if isinstance(amplitude, (float, int)) and isinstance(bias, (float, int)):
         a, r0 = float(amplitude), float(bias)
         s = min(max(r0 / a, -1.0), 1.0) if a > 0 else (-1.0 if r0 < 0 else 1.0)
         return _gap_lines(a, r0, s, math.asin, math.sqrt)
