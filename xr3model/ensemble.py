@@ -354,15 +354,16 @@ def _wave_job(args):
 def wave_batches(jobs, *, workers: int = 2, pool: Executor | None = None, **kw) -> tuple[list[list[dict]], dict]:
     """:func:`wave_runs` (keywords ``kw``) of several batches ``jobs`` = [(CraftParams, amplitudes_ft,
     omegas_e, x0 or None), ...], e.g. one per speed, in the executor ``pool`` or else in ``workers``
-    processes of their own (in this process for one), the fastest speed first: the faster the craft, the stiffer its gap leak and the more steps its
-    batch takes (9 267, 13 306 and 23 943 at 10, 20 and 30 kts on the default grid), so the longest batch
-    does not start last.  Returns (the runs of each batch, in the order of ``jobs``; the summed
+    processes of their own (in this process for one), the fastest speed first: the faster the craft, the
+    stiffer its gap leak and the more steps its batch takes (9 267, 13 306 and 23 943 at 10, 20 and 30 kts
+    on the default grid), so the longest batch does not start last.  Returns (the runs of each batch, in the order of ``jobs``; the summed
     ``evaluations``, ``calls`` and ``steps``)."""
     if pool is None:
         with executor(workers, len(jobs)) as own:
             return wave_batches(jobs, pool=own, **kw)
     args = [(p, a, w, x0, kw) for p, a, w, x0 in jobs]
-    futures = {i: pool.submit(_wave_job, args[i]) for i in sorted(range(len(args)), key=lambda i: -args[i][0].speed_kts)}
+    fastest_first = sorted(range(len(args)), key=lambda i: -args[i][0].speed_kts)
+    futures = {i: pool.submit(_wave_job, args[i]) for i in fastest_first}
     try:
         done = [futures[i].result() for i in range(len(args))]
     except BaseException:

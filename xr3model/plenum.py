@@ -23,7 +23,7 @@ MIN_VOLUME_FRACTION = 0.05
 def clearance(p: CraftParams, draft_ft, theta_rad, cushion_wave_ft=0.0):
     """V_b − A_b η̄_c − 0.05 V_n (ft³): the plenum volume left, less what a wave inside the cushion displaces
     (mean height ``cushion_wave_ft``, ``contact.hull_terms``), above the model's limit; it holds while > 0."""
-    return plenum_volume(p, draft_ft, theta_rad) - p.ab_ft2 * np.asarray(cushion_wave_ft) - MIN_VOLUME_FRACTION * p.vn_ft3
+    return plenum_volume(p, draft_ft, theta_rad) - p.ab_ft2 * cushion_wave_ft - MIN_VOLUME_FRACTION * p.vn_ft3
 
 
 def gauge_pressure(p: CraftParams, mb_slug, vb_ft3):

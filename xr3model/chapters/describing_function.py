@@ -39,7 +39,8 @@ class Settings(StudySettings):
     start: str = setting("predicted", "", "where the wave runs start: on the calm-water cycle where the harmonic "
                          "balance predicts the self-excited part survives the wave and else at trim (predicted), "
                          "on the cycle wherever there is one (cycle), or at trim", choices=nonlinear_waves.START)
-    workers: int = setting(2, "1", "worker processes for the wave runs, the calm-water cycles and the prediction curves", lo=1, hi=256, integer=True)
+    workers: int = setting(2, "1", "worker processes for the wave runs, the calm-water cycles and the prediction "
+                           "curves", lo=1, hi=256, integer=True)
 
     def check(self):
         if self.max_periods < 10 + 2 * self.analysis_periods:

@@ -58,11 +58,15 @@ def run(p: CraftParams, s: Settings) -> xr.Dataset:
     return finish(ds, "root_locus", p, s)
 
 
+def _craft_pitch(ds: xr.Dataset, p: CraftParams, name: str) -> xr.DataArray:
+    """``ds[name]`` of the pitch mode at the craft's X_cp with the grid's smallest fin area."""
+    return ds[name].sel(mode="pitch", xcp_ft=p.xcp_ft, fin_area_ft2=float(ds.fin_area_ft2.min()))
+
+
 def pitch_unstable_speed(ds: xr.Dataset, p: CraftParams) -> float:
     """The lowest speed (kt) at which the pitch mode's growth rate turns positive for the craft ``p`` (its
     X_cp and C_la) with the smallest fin area of the grid; NaN where it never does."""
-    g = ds.growth_rate_s.sel(mode="pitch", xcp_ft=p.xcp_ft, fin_area_ft2=float(ds.fin_area_ft2.min()), cla=p.cla)
-    crossings = zero_crossings(ds.speed_kts, g)
+    crossings = zero_crossings(ds.speed_kts, _craft_pitch(ds, p, "growth_rate_s").sel(cla=p.cla))
     return float(crossings[0]) if len(crossings) else float("nan")
 
 
@@ -71,7 +75,7 @@ def pitch_frequencies(ds: xr.Dataset, p: CraftParams) -> dict[str, float]:
     at the grid's first and last speeds (``first_kts``, ``last_kts`` say which), at 10 and 20 kts (beside
     Loads and Motions; NaN off the grid) and without planing (C_la = 0, constant over speed: its mean; NaN
     when the grid lacks it)."""
-    wn = ds.omega_n_rad_s.sel(mode="pitch", xcp_ft=p.xcp_ft, fin_area_ft2=float(ds.fin_area_ft2.min()))
+    wn = _craft_pitch(ds, p, "omega_n_rad_s")
     planing = wn.sel(cla=p.cla)
     speeds = ds.speed_kts.values
 
