@@ -71,23 +71,48 @@ class RegularWave:
     def _of_craft(self, p: CraftParams):
         """(ω_e, k_x) for the craft ``p``, computed once per craft (read-only arrays for a batch): the right-hand
         side of a run asks for them at every evaluation (13 and 3 µs for a batch of 12, 5 % of a batched call)."""
+        last = self.__dict__.get("_last")
+        if last is not None and last[0] is p:            # the same craft as the call before: no hashing
+            return last[1]
         memo = self.__dict__.setdefault("_memo", {})
-        if p not in memo:
-            memo[p] = tuple(_read_only(_float_or_array(v)) for v in (
+        found = memo.get(p)
+        if found is None:
+            found = memo[p] = tuple(_read_only(_float_or_array(v)) for v in (
                 waves.encounter_frequency(p, self.omega_i, p.speed_kts, self.heading_deg),
                 waves.hull_wavenumber_of(p, self.omega_i, self.heading_deg, self.hull_wavenumber)))
-        return memo[p]
+        self.__dict__["_last"] = (p, found)
+        return found
 
     def elevation(self, p: CraftParams, x_ft, t_s):
-        """η(x, t) = A(t) sin(ω_e t + k_x x) (V-9), A(t) rising as a smoothstep over ``ramp_s``.
+        """η(x, t) = A(t) sin(ω_e t + k_x x) (V-9), A(t) rising as a smoothstep over ``ramp_s``, evaluated as
+        A sin ω_e t · cos k_x x + A cos ω_e t · sin k_x x.
 
         ``x_ft`` and ``t_s`` broadcast with the wave's fields: for a batch of N waves, stations of
         shape (S, 1) and times of shape (N,) (each run its own clock) give η of shape (S, N)."""
-        return self._amplitude(t_s) * np.sin(self.omega_e(p) * t_s + self.kx(p) * np.asarray(x_ft))
+        cos_kx, sin_kx = self._phases(p, x_ft)
+        phase, a = self.omega_e(p) * t_s, self._amplitude(t_s)
+        return (a * np.sin(phase)) * cos_kx + (a * np.cos(phase)) * sin_kx
+
+    def _phases(self, p: CraftParams, x_ft):
+        """(cos k_x x, sin k_x x), kept for a read-only ``x_ft`` (the hull stations of ``wave_terms``, asked for
+        at every evaluation of a run: two sines of S × N angles become two of N)."""
+        last = self.__dict__.get("_along")
+        if last is not None and last[0] is p and last[1] is x_ft:
+            return last[2]
+        kx = self.kx(p) * np.asarray(x_ft)
+        found = (np.cos(kx), np.sin(kx))
+        if isinstance(x_ft, np.ndarray) and not x_ft.flags.writeable:
+            self.__dict__["_along"] = (p, x_ft, found)
+        return found
 
     def _amplitude(self, t_s):
-        ramp = np.asarray(self.ramp_s, dtype=float)
-        s = np.where(ramp > 0, np.minimum(1.0, t_s / np.where(ramp > 0, ramp, 1.0)), 1.0)
+        # s = min(1, t/ramp), and 1 where there is no ramp (there t/1 + 1 ≥ 1): the divisor and the
+        # offset are computed once per wave
+        ramp = self.__dict__.get("_ramp")
+        if ramp is None:
+            r = np.asarray(self.ramp_s, dtype=float)
+            ramp = self.__dict__["_ramp"] = (np.where(r > 0, r, 1.0), np.where(r > 0, 0.0, 1.0))
+        s = np.minimum(1.0, t_s / ramp[0] + ramp[1])
         return self.amplitude_ft * s * s * (3 - 2 * s)
 
     def hull_means(self, p: CraftParams, t_s):
@@ -148,6 +173,16 @@ def _stations(length_ft: float, xcg_ft: float):
     return x, w, w * (x - xcg_ft)
 
 
+@functools.lru_cache(maxsize=64)
+def _station_column(length_ft: float, xcg_ft: float, batch_ndim: int) -> np.ndarray:
+    """The stations ahead of ``batch_ndim`` batch axes, one read-only array per hull and shape (so that a
+    wave can keep its phases along them, ``RegularWave._phases``)."""
+    x = _stations(length_ft, xcg_ft)[0]
+    column = x.reshape(x.shape + (1,) * batch_ndim).copy()
+    column.setflags(write=False)
+    return column
+
+
 def _along_hull(weights: np.ndarray, f: np.ndarray):
     """Σ_s weights_s f[s, ...]: a quadrature over the stations (the leading axis) of f."""
     return (weights @ f.reshape(len(weights), -1)).reshape(f.shape[1:])
@@ -166,18 +201,19 @@ def wave_terms(p: CraftParams, draft_ft, theta_rad, sea: RegularWave | None, t_s
     ``theta_rad`` (and ``t_s``, and the fields of a batch ``sea``) may be arrays of a batch of states:
     the hull stations then run along a leading axis and every result has the batch's shape.
     """
-    x, w, w_arm = _stations(p.length_ft, p.xcg_ft)
-    xs = x.reshape(x.shape + (1,) * np.broadcast(draft_ft, theta_rad).ndim)   # stations ahead of the batch axes
+    _, w, w_arm = _stations(p.length_ft, p.xcg_ft)
+    xs = _station_column(p.length_ft, p.xcg_ft, np.broadcast(draft_ft, theta_rad).ndim)
     d = local_drafts(p, draft_ft, theta_rad, xs)
     eta = sea.elevation(p, xs, t_s) if sea is not None else np.zeros_like(d)
-    extra = np.maximum(0.0, d + eta) - np.maximum(0.0, d)
+    wet = d + eta                                # keel immersion below the local surface
+    extra = np.maximum(0.0, wet) - np.maximum(0.0, d)
     if getattr(sea, "forcing", "seals") == "relative":
         extra = np.zeros_like(extra)             # the hull's own buoyancy sees the wave (forces.loads)
     rgw = p.rho_slug_ft3 * p.g_ft_s2 * p.ws_ft
     force = -rgw * _along_hull(w, extra)                         # (V-11, V-12)
     moment = rgw * _along_hull(w_arm, extra)                     # (V-13, V-14)
-    keel_gap = np.maximum(0.0, -(d + eta))
-    bow_gap = np.maximum(0.0, -(d[-1] + eta[-1]))
+    keel_gap = np.maximum(0.0, -wet)
+    bow_gap = keel_gap[-1]
     gap_area = p.width_ft * bow_gap + 2 * _along_hull(w, keel_gap)
     return force, moment, gap_area, eta[-1], eta[0]
 

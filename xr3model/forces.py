@@ -10,7 +10,7 @@ its rate, pitch, pitch rate and the plenum air mass.  P̄_b is an algebraic func
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -53,7 +53,7 @@ def widths_at(p: CraftParams, ld1, ld2):
     """The sidewall widths W_s1, W_s2 of (II-3, II-5) at mean drafts L̄_d1, L̄_d2, held in [0, W_s]."""
     ws1 = ld1 / (2 * np.tan(np.radians(p.deadrise_bow_deg))) + p.ws0_ft
     ws2 = ld2 / (2 * np.tan(np.radians(p.deadrise_stern_deg))) + p.ws0_ft
-    return np.clip(ws1, 0.0, p.ws_ft), np.clip(ws2, 0.0, p.ws_ft)
+    return np.minimum(np.maximum(ws1, 0.0), p.ws_ft), np.minimum(np.maximum(ws2, 0.0), p.ws_ft)
 
 
 @dataclass(frozen=True)
@@ -81,18 +81,15 @@ class Loads:
 
     @property
     def heave(self):
-        """Sum of hull forces, H_pres + H_buoy + H_seal + H_damp + H_plan (II-13 without W)."""
-        return sum(getattr(self, name) for name in _HEAVE_TERMS)
+        """Sum of hull forces, H_pres + H_buoy + H_seal + H_damp + H_plan + H_fin (II-13 without W)."""
+        return (self.h_pres + self.h_buoy1 + self.h_buoy2 + self.h_seal1 + self.h_seal2 + self.h_damp1
+                + self.h_damp2 + self.h_plan + self.h_fin)
 
     @property
     def pitch(self):
-        """Sum of hull moments, P_pres + P_buoy + P_seal + P_damp + P_plan (II-32 without M_f0)."""
-        return sum(getattr(self, name) for name in _PITCH_TERMS)
-
-
-#: The force and moment fields of :class:`Loads` (read once: the sums run at every right-hand-side call).
-_HEAVE_TERMS = tuple(f.name for f in fields(Loads) if f.name.startswith("h_"))
-_PITCH_TERMS = tuple(f.name for f in fields(Loads) if f.name.startswith("p_"))
+        """Sum of hull moments, P_pres + P_buoy + P_seal + P_damp + P_plan + P_fin (II-32 without M_f0)."""
+        return (self.p_pres + self.p_buoy1 + self.p_buoy2 + self.p_seal1 + self.p_seal2 + self.p_damp1
+                + self.p_damp2 + self.p_plan + self.p_fin)
 
 
 def seal_loads(p: CraftParams, bow_immersion_ft, stern_immersion_ft, pbbar_lbf_ft2):
