@@ -76,7 +76,8 @@ def _gap_lines(a, r0, s, arcsin, sqrt):
 
 def quadratic_damping_df(velocity_amplitude):
     """Fundamental gain of v|v| for v = b sin ψ: 8b/(3π)."""
-    return 8 * np.asarray(velocity_amplitude) / (3 * np.pi)
+    b = velocity_amplitude if isinstance(velocity_amplitude, float) else np.asarray(velocity_amplitude)
+    return 8 * b / (3 * np.pi)
 
 
 @dataclass(frozen=True)
@@ -89,6 +90,22 @@ class Elements:
     c_v: np.ndarray              # (2, 5): V̄1, V̄2 = c_v · δx (II-26, II-27)
     d_force: np.ndarray          # (2, 5): ẋ per unit of the damping DF × V̄ at each end
     static_gain: float           # G(0) = −c_r A⁻¹ b_g: the static change of immersion per foot of mean gap
+
+    def equivalent(self, a: np.ndarray, n1: float, velocity_amplitudes) -> np.ndarray:
+        """A_eq = A + N_1 b_g c_r + Σ_j N_v(b_j) d_j c_v,j: the state matrix ``a`` with the gap's describing
+        function ``n1`` and the damping's at the velocity amplitudes b_1, b_2 of (II-26, II-27)."""
+        a_eq = a + n1 * self._outer[0]
+        for j in range(2):
+            a_eq = a_eq + quadratic_damping_df(velocity_amplitudes[j]) * self._outer[1 + j]
+        return a_eq
+
+    @property
+    def _outer(self):
+        """b_g c_r and d_j c_v,j, formed once (the harmonic balance forms A_eq at every iteration)."""
+        if "_outer_products" not in self.__dict__:
+            self.__dict__["_outer_products"] = (np.outer(self.b_g, self.c_r), np.outer(self.d_force[0], self.c_v[0]),
+                                                np.outer(self.d_force[1], self.c_v[1]))
+        return self.__dict__["_outer_products"]
 
 
 def elements(lm: LinearModel) -> Elements:
@@ -130,12 +147,27 @@ class QuasiLinear:
     velocity_amplitudes_ft_s: np.ndarray
 
 
-def _self_consistent_bias(el: Elements, a: float) -> tuple[float, float, float]:
-    """r_0 = r_trim + G(0) ḡ(a, r_0) (G(0): ``el.static_gain``); returns (r_0, N_1, ḡ)."""
-    g0 = el.static_gain
-    fun = lambda r0: r0 - el.r0_ft - g0 * float(gap_describing_function(a, r0)[1])
-    span = (abs(el.r0_ft) + a) * (2 + abs(g0))
-    r0 = brentq(fun, el.r0_ft - span, el.r0_ft + span)
+def _self_consistent_bias(el: Elements, a: float, start: float | None = None) -> tuple[float, float, float]:
+    """r_0 = r_trim + G(0) ḡ(a, r_0) (G(0): ``el.static_gain``); returns (r_0, N_1, ḡ).
+
+    F(r_0) = r_0 − r_trim − G(0) ḡ has F' = 1 + G(0)(π/2 − β)/π (dḡ/dr_0 = −(π/2 − β)/π, sin β = r_0/a), and ḡ is
+    convex in r_0; for G(0) ≥ 0 (13–18 ft/ft on the XR-3) F is increasing and concave, so Newton's method
+    from any ``start`` (the last iterate of the caller's harmonic balance) reaches its one root, from below
+    after the first step.  Else, or if it has not within 100 steps, the root is bracketed (brentq)."""
+    g0, r_trim = el.static_gain, el.r0_ft
+    if g0 >= 0:
+        r0 = r_trim if start is None else start
+        for _ in range(100):
+            s = min(max(r0 / a, -1.0), 1.0)
+            _, mean = gap_describing_function(a, r0)
+            step = (r0 - r_trim - g0 * mean) / (1.0 + g0 * (math.pi / 2 - math.asin(s)) / math.pi)
+            r0 -= step
+            if abs(step) <= 1e-14 * (abs(r0) + a):
+                n1, mean = gap_describing_function(a, r0)
+                return r0, n1, mean
+    fun = lambda r0: r0 - r_trim - g0 * float(gap_describing_function(a, r0)[1])
+    span = (abs(r_trim) + a) * (2 + abs(g0))
+    r0 = brentq(fun, r_trim - span, r_trim + span)
     n1, mean = gap_describing_function(a, r0)
     return r0, float(n1), float(mean)
 
@@ -149,14 +181,13 @@ def quasi_linear(lm: LinearModel, theta_amplitude_rad: float, iterations: int = 
     ev, vec = np.linalg.eig(lm.a)
     lam = ev[np.argmin(np.abs(ev - target))]
     v = vec[:, np.argmin(np.abs(ev - target))]
+    r0 = el.r0_ft
     for _ in range(iterations):
         v = v * theta_amplitude_rad / abs(v[_TH])
         a = float(abs(el.c_r @ v))
         b = np.abs(el.c_v @ v)
-        r0, n1, mean = _self_consistent_bias(el, a) if a > 0 else (el.r0_ft, 0.0, 0.0)
-        a_eq = lm.a + n1 * np.outer(el.b_g, el.c_r)
-        for j in range(2):
-            a_eq = a_eq + quadratic_damping_df(b[j]) * np.outer(el.d_force[j], el.c_v[j])
+        r0, n1, mean = _self_consistent_bias(el, a, r0) if a > 0 else (el.r0_ft, 0.0, 0.0)
+        a_eq = el.equivalent(lm.a, n1, b)
         ev, vec = np.linalg.eig(a_eq)
         i = int(np.argmin(np.abs(ev - lam)))
         done = abs(ev[i] - lam) < tol * max(1.0, abs(lam))
@@ -196,10 +227,7 @@ def gap_loop(lm: LinearModel, omega, damping_at: QuasiLinear | None = None):
     ``damping_at``.  A limit cycle needs 1 − N_1 G(jω) = 0, i.e. G(jω) = 1/N_1 on the negative real
     axis (N_1 ∈ [−1, 0]): the Nyquist plot of G against the locus 1/N_1(a)."""
     el = elements(lm)
-    a_d = lm.a.copy()
-    if damping_at is not None:
-        for j in range(2):
-            a_d = a_d + quadratic_damping_df(damping_at.velocity_amplitudes_ft_s[j]) * np.outer(el.d_force[j], el.c_v[j])
+    a_d = lm.a if damping_at is None else el.equivalent(lm.a, 0.0, damping_at.velocity_amplitudes_ft_s)
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     m = 1j * omega[:, None, None] * np.eye(5) - a_d
     return np.linalg.solve(m, np.broadcast_to(el.b_g, (len(omega), 5))[..., None])[..., 0] @ el.c_r
@@ -227,15 +255,13 @@ def forced(lm: LinearModel, forcing: np.ndarray, eta_bow: complex, omega_e: floa
     (buoyancy and seal contact), ``eta_bow`` the complex wave amplitude at the bow seal."""
     el = elements(lm)
     x = np.linalg.solve(1j * omega_e * np.eye(5) - lm.a, forcing) if start is None else np.asarray(start, dtype=complex)
-    converged = False
+    converged, r0, jw = False, el.r0_ft, 1j * omega_e * np.eye(5)
     for _ in range(iterations):
         a = float(abs(el.c_r @ x + eta_bow))
         b = np.abs(el.c_v @ x)
-        r0, n1, _ = _self_consistent_bias(el, a) if a > 0 else (el.r0_ft, 0.0, 0.0)
-        a_eq = lm.a + n1 * np.outer(el.b_g, el.c_r)
-        for j in range(2):
-            a_eq = a_eq + quadratic_damping_df(b[j]) * np.outer(el.d_force[j], el.c_v[j])
-        new = np.linalg.solve(1j * omega_e * np.eye(5) - a_eq, forcing + n1 * el.b_g * eta_bow)
+        r0, n1, _ = _self_consistent_bias(el, a, r0) if a > 0 else (el.r0_ft, 0.0, 0.0)
+        a_eq = el.equivalent(lm.a, n1, b)
+        new = np.linalg.solve(jw - a_eq, forcing + n1 * el.b_g * eta_bow)
         step = np.max(np.abs(new - x)) / max(np.max(np.abs(new)), 1e-300)
         x = (1 - relax) * x + relax * new
         if step < tol:
