@@ -479,10 +479,12 @@ def provenance(ds: xr.Dataset, params: CraftParams | None, study: str, **study_p
 
 
 def stored_digest(path: str | os.PathLike) -> str:
-    """The ``inputs_sha256`` attribute of a dataset file, or "" when it is missing or unreadable."""
+    """The ``inputs_sha256`` attribute of a dataset file, or "" when it is missing or unreadable (read by
+    netCDF4 alone: 13 ms, where opening the dataset with xarray took 100 ms; a gathering page reads 14)."""
+    import netCDF4
     try:
-        with xr.open_dataset(path) as ds:
-            return str(ds.attrs.get("inputs_sha256", ""))
+        with netCDF4.Dataset(path) as nc:
+            return str(nc.__dict__.get("inputs_sha256", ""))
     except (OSError, ValueError):
         return ""
 

@@ -158,10 +158,15 @@ def _failure_marker(chapter: Path) -> Path:
 
 def _stamp(notebook: str | Path, study: str, params: dict) -> None:
     """Record in the executed notebook the digest of its inputs, for the book's staleness check, and
-    lay it out for the book (:func:`_for_the_book`)."""
+    lay it out for the book (:func:`_for_the_book`).  The digest is the one the run wrote into its dataset
+    (``study.from_notebook``: the same parameters, read by the kernel), not computed again here."""
     import nbformat
+    from .io import stored_digest
+    digest = stored_digest(Path(params["results_dir"]) / f"{study}.nc")
+    if not digest:
+        raise StudyError(f"study {study!r} wrote no dataset with an inputs digest to {params['results_dir']}")
     nb = nbformat.read(notebook, as_version=4)
-    nb.metadata["xr3"] = dict(study=study, parameters=params, inputs_sha256=_study.inputs_digest(study, params))
+    nb.metadata["xr3"] = dict(study=study, parameters=params, inputs_sha256=digest)
     _for_the_book(nb, study, params)
     nbformat.write(nb, notebook)
 

@@ -114,12 +114,13 @@ def inputs_digest(study: str, values: dict[str, Any]) -> str:
     """The content hash of every input of a run (``digest.study_digest`` of the effective parameters);
     for a gathering page it also covers the datasets it gathers, by their own digests."""
     from . import digest
-    own = digest.study_digest(study, effective_parameters(study, values))
+    source = digest.source_digest(study)
+    own = digest.study_digest(study, effective_parameters(study, values), source=source)
     if takes_craft(study):
         return own
     results = Path(values.get("results_dir", "results"))
     gathered = [f"{s}:{io.stored_digest(results / f'{s}.nc')}" for s in ORDER if takes_craft(s)]
-    return digest.study_digest(study, {"own": own, "gathered": gathered})
+    return digest.study_digest(study, {"own": own, "gathered": gathered}, source=source)
 
 
 # --- the parameters cell, generated ---------------------------------------------------------------
