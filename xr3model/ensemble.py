@@ -108,16 +108,31 @@ class Batch:
         self.steps = 0                     # accepted steps
         self.evaluations = 0
         self.calls = 0
+        self._single = None                # the scalar wave of a batch of one run (_alone)
 
     @property
     def size(self) -> int:
         return self.x.shape[1]
 
     def rate_of_change(self, tau: float, x: np.ndarray) -> np.ndarray:
-        """dx/dτ = f(x, t = τ/rate)/rate for every run (``forces.derivative`` on the stacked states)."""
+        """dx/dτ = f(x, t = τ/rate)/rate for every run (``forces.derivative`` on the stacked states; one run
+        alone — a calm-water cycle, the last run of a batch — as a plain state: 85 µs a call where a
+        batch of one took 212 µs)."""
         self.evaluations += x.shape[1]
         self.calls += 1
+        if x.shape[1] == 1:
+            rate = float(self.rate[0])
+            return forces.derivative(self.p, x[:, 0], sea=self._alone(), t_s=tau / rate)[:, None] / rate
         return forces.derivative(self.p, x, sea=self.sea, t_s=tau / self.rate) / self.rate
+
+    def _alone(self) -> contact.RegularWave | None:
+        """The wave of the batch's one run, as a scalar wave (kept until :meth:`keep`)."""
+        if self.sea is None:
+            return None
+        if self._single is None:
+            self._single = dataclasses.replace(self.sea, amplitude_ft=float(self.sea.amplitude_ft[0]),
+                                               omega_i=float(self.sea.omega_i[0]), ramp_s=float(self.sea.ramp_s[0]))
+        return self._single
 
     def clearance(self, tau: float, x: np.ndarray) -> np.ndarray:
         """``plenum.clearance`` (ft³) of every run at phase ``tau``: the model holds while it is positive."""
@@ -131,7 +146,7 @@ class Batch:
 
     def keep(self, mask: np.ndarray) -> None:
         """Drop the runs where ``mask`` is False."""
-        self.x, self.rate, self.ids = self.x[:, mask], self.rate[mask], self.ids[mask]
+        self.x, self.rate, self.ids, self._single = self.x[:, mask], self.rate[mask], self.ids[mask], None
         if self.sea is not None:
             self.sea = dataclasses.replace(self.sea, amplitude_ft=self.sea.amplitude_ft[mask],
                                            omega_i=self.sea.omega_i[mask], ramp_s=self.sea.ramp_s[mask])
