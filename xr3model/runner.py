@@ -98,6 +98,9 @@ def run(study: str, params: dict | None = None, *, output: Path | None = None,
         papermill.execute_notebook(str(_path(study)), scratch, parameters=params, cwd=str(ROOT),
                                    kernel_name="python3", progress_bar=False, log_output=log_output,
                                    kernel_manager_class=_kernel_manager(sockets),
+                                   # the scratch copy is written once, at the end (or with the error), not
+                                   # after every cell: 49 writes and 0.55 s of the runner's CPU for trim_table
+                                   request_save_on_cell_execute=False,
                                    # every output is in and the dataset closed when the last cell returns: a
                                    # graceful shutdown would only wait 0.6 s more for the kernel to exit
                                    shutdown_kernel="immediate")
