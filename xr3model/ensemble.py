@@ -370,7 +370,7 @@ def wave_batches(jobs, *, workers: int = 2, pool: Executor | None = None, **kw) 
     """:func:`wave_runs` (keywords ``kw``) of several batches ``jobs`` = [(CraftParams, amplitudes_ft,
     omegas_e, x0 or None), ...], e.g. one per speed, in the executor ``pool`` or else in ``workers``
     processes of their own (in this process for one), the fastest speed first: the faster the craft, the
-    stiffer its gap leak and the more steps its batch takes (9 267, 13 306 and 23 943 at 10, 20 and 30 kts
+    stiffer its gap leak and the more steps its batch takes (9 267, 13 306 and 23 896 at 10, 20 and 30 kts
     on the default grid), so the longest batch does not start last.  Returns (the runs of each batch, in the order of ``jobs``; the summed
     ``evaluations``, ``calls`` and ``steps``)."""
     if pool is None:

@@ -66,8 +66,8 @@ def gap_element(ratio) -> xr.Dataset:
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
-    """The calm-water cycles, the prediction curves (22 s and 34 s alone at the defaults) and the wave runs
-    (one batch per speed, 22–56 s) share one pool of ``s.workers`` processes (this process for one); the
+    """The calm-water cycles, the prediction curves (13 s and 7 s alone at the defaults) and the wave runs
+    (one batch per speed, 23–48 s) share one pool of ``s.workers`` processes (this process for one); the
     gap element and the runs' own predictions and starts are computed here."""
     element = gap_element(np.linspace(0.05, 3.0, 120))
     with executor(s.workers, 2 + len(s.speeds_kts)) as pool:
