@@ -6,7 +6,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import control
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -57,6 +56,7 @@ def gap_element(ratio) -> xr.Dataset:
     and the centred case against python-control's ``describing_function``."""
     n1_c, mean_c = gapping.gap_describing_function(1.0, 1.0 / ratio)
     numeric = [gapping.first_harmonic(lambda r: np.maximum(0.0, -r), 1.0, 1.0 / x) for x in ratio]
+    import control                                     # 1.2 s to import: not for every import of the chapter
     centred = complex(np.ravel(control.describing_function(lambda r: np.maximum(0.0, -r), 1.0))[0])
     return xr.Dataset({"n1_closed": ("a_over_r0", n1_c), "n1_numeric": ("a_over_r0", [n[1].real for n in numeric]),
                        "mean_gap_closed": ("a_over_r0", mean_c), "mean_gap_numeric": ("a_over_r0", [n[0] for n in numeric]),
