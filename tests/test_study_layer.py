@@ -178,6 +178,26 @@ def test_a_failed_run_keeps_the_previous_chapter_and_the_book_refuses_it(tmp_pat
         runner.build_book()
 
 
+def test_the_book_checks_every_chapter_it_is_not_told_is_current(tmp_path, monkeypatch):
+    """``build_book(current)``: the studies the main job has just run or found current are not checked again;
+    every other one is, and a stale one stops the build before it starts."""
+    chapters = tmp_path / "chapters"
+    chapters.mkdir()
+    for name in ("time_validation", "trim_table"):
+        (chapters / f"{name}.ipynb").write_text("{}")
+    checked = []
+    monkeypatch.setattr(runner, "CHAPTERS", chapters)
+    monkeypatch.setattr(runner, "available", lambda: ["time_validation", "trim_table"])
+    monkeypatch.setattr(runner, "is_current", lambda s, chapter: checked.append(s) or False)
+    with pytest.raises(runner.StudyError, match=r"stale chapters .*: trim_table;"):
+        runner.build_book(current={"time_validation"})
+    assert checked == ["trim_table"]
+    checked.clear()
+    with pytest.raises(runner.StudyError, match=r"stale chapters .*: time_validation, trim_table;"):
+        runner.build_book()
+    assert checked == ["time_validation", "trim_table"]
+
+
 def test_a_chapter_made_from_other_inputs_is_stale(tmp_path):
     """The results_dir parameter is honoured (the dataset is there), and a chapter is current only for the
     inputs it was made from."""

@@ -136,10 +136,10 @@ def _claims(args) -> int:
     return 0
 
 
-def _book(args) -> int:
+def _book(args, current=()) -> int:
     import time
     start = time.perf_counter()
-    runner.build_book()
+    runner.build_book(current)
     print(f"{'book':22s} built in {time.perf_counter() - start:6.1f} s: {_shown(runner.BOOK / '_build' / 'html' / 'index.html')}")
     return 0
 
@@ -155,8 +155,8 @@ def _positive_int(text: str) -> int:
 
 
 def _all(args) -> int:
-    runner.run_all(force=args.force, jobs=args.jobs)
-    return _book(args)
+    done = runner.run_all(force=args.force, jobs=args.jobs)
+    return _book(args, current={study for study, _, _ in done})
 
 
 def parser() -> argparse.ArgumentParser:

@@ -406,18 +406,20 @@ def regenerate_golden(work: Path, studies=None) -> list[Path]:
     return written
 
 
-def build_book() -> None:
+def build_book(current=()) -> None:
     """``jupyter-book build book -W --keep-going`` with the executed chapters (execution off).
 
     Refuses, before building, a chapter that is missing, whose last run failed, or that is stale
-    (made from other inputs than today's: see :func:`is_current`)."""
+    (made from other inputs than today's: see :func:`is_current`); ``current`` names studies the caller
+    has just run or found current (:func:`run_all`), which are not checked again (the check imports every
+    chapter and digests its sources: 4 s for the book's 16)."""
     missing = [s for s in available() if not (CHAPTERS / f"{s}.ipynb").exists()]
     if missing:
         raise StudyError(f"chapters not yet executed: {', '.join(missing)}; run `xr3 all` or `xr3 studies run` first")
     failed = [s for s in available() if _failure_marker(CHAPTERS / f"{s}.ipynb").exists()]
     if failed:
         raise StudyError(f"the last run of {', '.join(failed)} failed; fix it and rerun it before building the book")
-    stale = [s for s in available() if not is_current(s, CHAPTERS / f"{s}.ipynb")]
+    stale = [s for s in available() if s not in current and not is_current(s, CHAPTERS / f"{s}.ipynb")]
     if stale:
         raise StudyError(f"stale chapters (their inputs changed since they ran): {', '.join(stale)}; "
                          f"rerun them (`xr3 all` reruns exactly those)")
