@@ -227,3 +227,26 @@ def test_every_page_reads_well_in_chromium(built_book, shots):
         (shots / "checks.json").write_text(json.dumps(measured, indent=1))
     assert not problems, f"(screenshots in {shots})\n" + "\n".join(problems)
     assert len(list(shots.glob("*.jpg"))) >= len(WIDTHS) * len(pages(built_book))
+
+
+def test_icons_stay_inlined_over_repeated_incremental_builds(tmp_path, caplog):
+    """book/_ext/light_pages reduces the theme's Font Awesome bundle to the icons the pages use.  A later build
+    that writes no page (nothing changed) finds the reduced bundle in place and must keep every icon in it: it
+    once kept only the run-time ones, and the build after that warned of an unknown layout (fatal under -W)."""
+    import importlib.util
+    import pydata_sphinx_theme
+    spec = importlib.util.spec_from_file_location("light_pages", ROOT / "book" / "_ext" / "light_pages.py")
+    light_pages = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(light_pages)
+    theme = Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / "static" / "scripts"
+    scripts = tmp_path / "_static" / "scripts"
+    scripts.mkdir(parents=True)
+    shutil.copy(theme / "fontawesome.js", scripts / "fontawesome.js")
+    page = tmp_path / "index.html"
+    page.write_text('<p><i class="fa-solid fa-magnifying-glass"></i> and <i class="fa-solid fa-download"></i></p>')
+    for _ in range(3):                       # the first build writes the page; the next two write none
+        light_pages._inline_icons(tmp_path)
+        kept = json.loads(re.search(r"var I = (\{.*?\});", (scripts / "fontawesome.js").read_text(), re.S).group(1))
+        assert {"magnifying-glass", "download", "xmark"} <= set(kept)
+    assert page.read_text().count("<svg") == 2 and "<i " not in page.read_text()      # both inlined, once
+    assert not [r for r in caplog.records if "unknown layout" in r.getMessage()]

@@ -96,15 +96,18 @@ def _inline_icons(outdir: Path) -> None:
     if not bundle_path.exists():
         return
     bundle = bundle_path.read_text(encoding="utf-8")
-    if bundle.startswith("/* Font Awesome, reduced"):          # an incremental build: already done
+    if bundle.startswith("/* Font Awesome, reduced"):
+        # an incremental build: the bundle is the one reduced last time (Sphinx does not copy it again), and
+        # the pages not written this time carry its icons already, so every icon it kept stays
         icons = json.loads(re.search(r"var I = (\{.*?\});", bundle, re.S).group(1))
         icons = {k: tuple(v) for k, v in icons.items()}
+        used = set(icons)
     else:
         icons = _solid_icons(bundle)
-    if "magnifying-glass" not in icons:
-        logger.warning("light_pages: the theme's Font Awesome bundle has an unknown layout; it is left as it is")
-        return
-    used = set(_RUNTIME)
+        if "magnifying-glass" not in icons:
+            logger.warning("light_pages: the theme's Font Awesome bundle has an unknown layout; it is left as it is")
+            return
+        used = set(_RUNTIME)
     for page in outdir.rglob("*.html"):
         text = page.read_text(encoding="utf-8")
 
