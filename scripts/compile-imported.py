@@ -31,9 +31,19 @@ GROUPS = {
                 "sphinx_copybutton", "sphinx_togglebutton", "sphinx_external_toc", "sphinx_multitoc_numbering",
                 "sphinx_jupyterbook_latex", "sphinx_thebe", "sphinx_comments", "sphinxcontrib.bibtex",
                 "pygments.lexers.python", "pygments.formatters.html", "myst_nb.sphinx_ext", "jupyter_cache.cache.main",
-                "sqlalchemy.orm", "markdown_it.main", "mdit_py_plugins.dollarmath", "linkify_it", "pytest", "xdist.plugin", "execnet",
+                "sqlalchemy.orm", "markdown_it.main", "mdit_py_plugins.dollarmath", "linkify_it", "jupyter_book.sphinx",
+                "sphinx.cmd.build", "sphinx.builders.singlehtml", "sphinx.ext.mathjax", "sphinx.util.math",
+                "sphinx.directives.code", "myst_nb.ext.glue.domain", "myst_parser.sphinx_ext.myst_refs",
+                "sphinx_external_toc.events", "sphinx_jupyterbook_latex.events", "sphinxcontrib.applehelp",
+                "sphinxcontrib.devhelp", "sphinxcontrib.htmlhelp", "sphinxcontrib.qthelp",
+                "sphinxcontrib.serializinghtml", "alabaster", "a11y_pygments", "sphinx_design", "pytest", "xdist.plugin", "execnet",
                 "playwright.sync_api", "dask.distributed"],
 }
+
+
+#: Packages imported with every module in them: the project's (chapters included), and what the book's theme and
+#: directives load by name (the pygments styles of a11y_pygments, sphinx_design's directives).
+WHOLE = ("xr3model", "a11y_pygments", "sphinx_design")
 
 
 def main(group: str) -> None:
@@ -41,9 +51,12 @@ def main(group: str) -> None:
         sys.exit(f"compile-imported: group={group!r}: valid are {', '.join(GROUPS)}")
     for name in GROUPS[group]:
         module = importlib.import_module(name)
-        if name == "xr3model":                 # the package's every module, chapters included
-            for info in pkgutil.walk_packages(module.__path__, "xr3model."):
+        if name in WHOLE:
+            for info in pkgutil.walk_packages(module.__path__, name + "."):
                 importlib.import_module(info.name)
+        if name == "sphinx.application":       # the extensions every Sphinx application loads
+            for extension in module.builtin_extensions:
+                importlib.import_module(extension)
 
 
 if __name__ == "__main__":
