@@ -178,6 +178,11 @@ def test_a_failed_run_keeps_the_previous_chapter_and_the_book_refuses_it(tmp_pat
         runner.build_book()
 
 
+def test_the_studies_started_first_are_studies_and_not_gathering_pages():
+    assert set(runner.LONGEST) <= set(runner.available()) - set(runner.GATHERING)
+    assert len(set(runner.LONGEST)) == len(runner.LONGEST)
+
+
 def test_the_book_checks_every_chapter_it_is_not_told_is_current(tmp_path, monkeypatch):
     """``build_book(current)``: the studies the main job has just run or found current are not checked again;
     every other one is, and a stale one stops the build before it starts."""

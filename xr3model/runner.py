@@ -274,9 +274,12 @@ def is_current(study: str, chapter: Path) -> bool:
     return meta.get("inputs_sha256") == now and stored_digest(dataset) == now
 
 
-#: Studies started first by :func:`run_all` when no earlier run of theirs says how long they take: the
-#: describing-function chapter's non-linear runs are several times longer than any other study.
-LONGEST = ("describing_function",)
+#: Studies started first by :func:`run_all`, in this order, when no earlier run of theirs says how long they take
+#: (a fresh clone): the describing-function chapter's non-linear runs take as long as all the others together
+#: (130–140 s against 5–21 s each in the main job here), and of the others the longest go first, so the slot
+#: beside it does not end on a 20-s study (ride_control started last ended a fresh main job 6 s after the
+#: describing-function chapter).
+LONGEST = ("describing_function", "ride_control", "irregular_nonlinear", "root_locus", "sea_trial", "irregular_seas")
 
 
 def _last_duration(study: str) -> float | None:
@@ -318,7 +321,7 @@ def run_all(force: bool = False, log=print, jobs: int = 2) -> list[tuple[str, st
         return False
 
     def run_many(names):
-        names = sorted(names, key=lambda s: -(_last_duration(s) or (1e9 if s in LONGEST else 0.0)))
+        names = sorted(names, key=lambda s: -(_last_duration(s) or (1e9 - LONGEST.index(s) if s in LONGEST else 0.0)))
         if jobs == 1 or len(names) < 2:
             for name in names:
                 record(*_timed(name))
