@@ -52,6 +52,35 @@ def test_quadratic_damping_df_against_quadrature():
     assert quadratic_damping_df(b) == pytest.approx(n.real, rel=1e-9)
 
 
+@pytest.mark.parametrize("kts", [10.0, 30.0])
+def test_self_consistent_bias_against_a_bracketed_root(kts, monkeypatch):
+    """r_0 = r_trim + G(0) ḡ(a, r_0): Newton's iteration (G(0) ≥ 0, with the package's bracketing fallback
+    disabled so it must converge by itself) from any start, and the bracketing branch (G(0) < 0, which the
+    XR-3 never has), against scipy's brentq to 1e-15 with the quadrature ḡ of ``first_harmonic`` (2¹⁶ phases:
+    O(n⁻²) ≈ 1e-10 at the kink) standing in for the closed form."""
+    import dataclasses
+
+    from scipy.optimize import brentq
+
+    from xr3model.gapping import _self_consistent_bias
+    el = elements(exact_model(CraftParams(speed_kts=kts)))
+    assert el.static_gain > 0
+    import xr3model.gapping as gapping
+    fallback = gapping.brentq
+    for g0 in (el.static_gain, -0.5):
+        e = dataclasses.replace(el, static_gain=g0)
+        monkeypatch.setattr(gapping, "brentq", fallback if g0 < 0 else None)
+        for a in (1e-3, 0.2, 0.6, 2.0):
+            mean = lambda r0: first_harmonic(gap, a, r0, n=1 << 16)[0]
+            span = (abs(e.r0_ft) + a) * (2 + abs(g0))
+            ref = brentq(lambda r0: r0 - e.r0_ft - g0 * mean(r0), e.r0_ft - span, e.r0_ft + span, xtol=1e-15)
+            for start in (None, -5.0, 0.0, 5.0):
+                r0, n1, g = _self_consistent_bias(e, a, start)
+                assert abs(r0 - ref) <= 1e-8 * (abs(ref) + a)
+                assert r0 == pytest.approx(e.r0_ft + g0 * g, rel=0, abs=1e-13 * (abs(r0) + a))
+                assert (n1, g) == pytest.approx(gap_describing_function(a, r0), rel=1e-15, abs=1e-15)
+
+
 def test_calm_water_has_no_gap_at_trim(params, op):
     force, moment, area, eta_b, eta_s = wave_terms(params, op.draft_ft, op.theta_rad, None, 0.0)
     assert force == moment == area == eta_b == eta_s == 0.0

@@ -106,14 +106,16 @@ class RegularWave:
         return found
 
     def _amplitude(self, t_s):
-        # s = min(1, t/ramp), and 1 where there is no ramp (there t/1 + 1 ≥ 1): the divisor and the
-        # offset are computed once per wave
-        ramp = self.__dict__.get("_ramp")
-        if ramp is None:
-            r = np.asarray(self.ramp_s, dtype=float)
-            ramp = self.__dict__["_ramp"] = (np.where(r > 0, r, 1.0), np.where(r > 0, 0.0, 1.0))
-        s = np.minimum(1.0, t_s / ramp[0] + ramp[1])
+        divisor, offset = self._ramp
+        s = np.minimum(1.0, t_s / divisor + offset)
         return self.amplitude_ft * s * s * (3 - 2 * s)
+
+    @functools.cached_property
+    def _ramp(self):
+        """(divisor, offset) of s = min(1, t/divisor + offset): t/ramp, and 1 where there is no ramp (there
+        t/1 + 1 ≥ 1), formed once per wave."""
+        r = np.asarray(self.ramp_s, dtype=float)
+        return np.where(r > 0, r, 1.0), np.where(r > 0, 0.0, 1.0)
 
     def hull_means(self, p: CraftParams, t_s):
         """(cushion, fwd, aft, slope): the mean wave height over the cushion and over the hull forward

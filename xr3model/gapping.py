@@ -26,6 +26,7 @@ gives the Nyquist picture of the loop broken at the gap.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -99,13 +100,11 @@ class Elements:
             a_eq = a_eq + quadratic_damping_df(velocity_amplitudes[j]) * self._outer[1 + j]
         return a_eq
 
-    @property
+    @functools.cached_property
     def _outer(self):
         """b_g c_r and d_j c_v,j, formed once (the harmonic balance forms A_eq at every iteration)."""
-        if "_outer_products" not in self.__dict__:
-            self.__dict__["_outer_products"] = (np.outer(self.b_g, self.c_r), np.outer(self.d_force[0], self.c_v[0]),
-                                                np.outer(self.d_force[1], self.c_v[1]))
-        return self.__dict__["_outer_products"]
+        return (np.outer(self.b_g, self.c_r), np.outer(self.d_force[0], self.c_v[0]),
+                np.outer(self.d_force[1], self.c_v[1]))
 
 
 def elements(lm: LinearModel) -> Elements:
