@@ -4,13 +4,15 @@
 
 Prints, from one run (ratios, not absolute times, are what compare across machines):
 1. right-hand-side throughput: run-states evaluated per second by ``forces.derivative``, one state a
-   call (as ``solve_ivp`` calls it) and a batch of 12 states a call (one speed of the default grid);
+   call (as ``solve_ivp`` calls it), a batch of 12 states a call (one speed of the default grid) and
+   of 36 (the whole grid, three speeds);
 2. the describing-function chapter's default grid (10, 20, 30 kts × 0.05, 0.1, 0.2, 0.3 ft × 0.8, 1,
    1.25 times each speed's linear pitch frequency) at today's fixed length (90 settle + 20 analysed
-   encounter periods, 24 samples a period): the ensemble's wall time for all 36 runs against
-   ``simulate.wave_point``'s.  Today's path is timed on three runs (one per speed) of 30 settle + 20
-   analysed periods and extrapolated linearly — per period, per run, over two workers — to the grid;
-   the largest differences of the forced and self-excited pitch amplitudes on those three runs;
+   encounter periods, 24 samples a period): the CPU time of the ensemble as one batch of all 36 runs
+   (as the chapter runs it) against one batch per speed, and both against ``simulate.wave_point``'s.
+   Today's path is timed on three runs (one per speed) of 30 settle + 20 analysed periods and
+   extrapolated linearly — per period, per run — to the grid; the largest differences of the forced and
+   self-excited pitch amplitudes on those three runs, and between the one batch and the three;
 3. the chapter's wave runs at its defaults (``nonlinear_waves.experiment``: each run started where the
    harmonic balance says it ends, run until its lines change by less than 2 % (0.01 deg floor) between
    successive 20-period windows, at most 200 periods), end to end with the predictions: wall time, how
@@ -18,7 +20,9 @@ Prints, from one run (ratios, not absolute times, are what compare across machin
 4. the same grid with every run started at trim (at most 400 periods): how many settled, and the largest
    relative difference of the forced and self-excited lines between the two starts where both settled
    (the start must decide only how long a run takes, not where it ends).
-Two worker processes (the machine's 2 cores), BLAS threads pinned to 1.
+Sections 2–4 report CPU time (this process and its workers), which is what the main job, two studies
+at a time on two cores, pays; two worker processes for today's path, BLAS threads pinned
+to 1.
 """
 
 import os
@@ -27,13 +31,15 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[var] = "1"
 
 import itertools  # noqa: E402
+import resource  # noqa: E402
 import time  # noqa: E402
 from concurrent.futures import ProcessPoolExecutor  # noqa: E402
 
 import numpy as np  # noqa: E402
 
 from xr3model import CraftParams, contact, forces, trim, waves  # noqa: E402
-from xr3model.ensemble import TOL, wave_batches  # noqa: E402
+from xr3model.params import FPS_PER_KNOT  # noqa: E402
+from xr3model.ensemble import SETTLE_KEYS, TOL, wave_runs  # noqa: E402
 from xr3model.chapters.describing_function import Settings  # noqa: E402
 from xr3model.nonlinear_waves import experiment, pitch_frequency  # noqa: E402
 from xr3model.simulate import wave_point  # noqa: E402
@@ -45,6 +51,11 @@ SUBSET_SETTLE = 30
 NEVER = dict(rel_change=1e-300, floor_deg=0.0)                       # hold every run to max_periods
 
 
+def cpu_s() -> float:
+    """CPU seconds of this process and its finished workers."""
+    return sum(r.ru_utime + r.ru_stime for r in map(resource.getrusage, (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)))
+
+
 def best(fn, repeat=5):
     times = []
     for _ in range(repeat):
@@ -54,34 +65,30 @@ def best(fn, repeat=5):
     return min(times)
 
 
+def grid(speeds=SPEEDS):
+    """(amplitude, encounter frequency, speed) of every run of the default grid at ``speeds``, speed-major."""
+    runs = [(a, f * pitch_frequency(CraftParams(speed_kts=s)), s)
+            for s in speeds for a, f in itertools.product(AMPLITUDES, FACTORS)]
+    return tuple(np.array(v) for v in zip(*runs))
+
+
 def throughput():
     p = CraftParams()
-    wp = pitch_frequency(p)
-    grid = list(itertools.product(AMPLITUDES, FACTORS))
-    we = np.array([f * wp for _, f in grid])
-    wi = waves.incident_frequencies(p, we, p.speed_kts, 180.0)[..., 0]
-    amps = np.array([a for a, _ in grid])
-    batch = contact.RegularWave(amps, wi, 180.0, ramp_s=10 * 2 * np.pi / we)
-    one = contact.RegularWave(float(amps[0]), float(wi[0]), 180.0, ramp_s=float(10 * 2 * np.pi / we[0]))
-    x = np.repeat(trim(p).state[:, None], len(grid), axis=1)
-    t = np.full(len(grid), 3.0)
-    calls = 200
-    t_one = best(lambda: [forces.derivative(p, x[:, 0], sea=one, t_s=3.0) for _ in range(calls)]) / calls
-    t_batch = best(lambda: [forces.derivative(p, x, sea=batch, t_s=t) for _ in range(calls)]) / calls
     print("1. forces.derivative, run-states evaluated per second (best of 5 × 200 calls)")
-    print(f"   one state a call      {1 / t_one:10.0f} /s   ({t_one * 1e6:.0f} us a call)")
-    print(f"   12 states a call      {len(grid) / t_batch:10.0f} /s   ({t_batch * 1e6:.0f} us a call)")
-    print(f"   ratio                 {len(grid) * t_one / t_batch:10.1f} x")
-
-
-def jobs():
-    out = []
-    for s in SPEEDS:
-        p = CraftParams(speed_kts=s)
-        wp = pitch_frequency(p)
-        grid = list(itertools.product(AMPLITUDES, FACTORS))
-        out.append((p, [a for a, _ in grid], [f * wp for _, f in grid], None))
-    return out
+    calls, t_one = 200, None
+    for speeds in ((20.0,), SPEEDS):
+        amps, we, sp = grid(speeds)
+        wi = waves.incident_frequencies(p, we, sp, 180.0)[..., 0]
+        batch = contact.RegularWave(amps, wi, 180.0, ramp_s=10 * 2 * np.pi / we, speed_kts=sp)
+        x = np.stack([trim(CraftParams(speed_kts=s)).state for s in sp], axis=1)
+        t, v = np.full(len(amps), 3.0), FPS_PER_KNOT * sp
+        if t_one is None:
+            one = contact.RegularWave(float(amps[0]), float(wi[0]), 180.0, ramp_s=float(10 * 2 * np.pi / we[0]))
+            t_one = best(lambda: [forces.derivative(p, x[:, 0], sea=one, t_s=3.0) for _ in range(calls)]) / calls
+            print(f"   one state a call      {1 / t_one:10.0f} /s   ({t_one * 1e6:.0f} us a call)")
+        t_batch = best(lambda: [forces.derivative(p, x, sea=batch, t_s=t, speed_ft_s=v) for _ in range(calls)]) / calls
+        print(f"   {len(amps):2d} states a call      {len(amps) / t_batch:10.0f} /s   ({t_batch * 1e6:.0f} us a call, "
+              f"{len(amps) * t_one / t_batch:.1f} x one a call)")
 
 
 def _today(args):
@@ -92,48 +99,60 @@ def _today(args):
     return r, time.perf_counter() - t
 
 
-def fixed_length(grid_jobs):
+def _ensemble(amps, we, sp):
+    """The runs at their speeds in one batch, held to the fixed length: (runs, stats, CPU s)."""
+    stats, cpu = {}, cpu_s()
+    runs = wave_runs(CraftParams(), amps, we, speeds_kts=sp, max_periods=SETTLE + ANALYSIS, stats=stats, **NEVER)
+    return runs, stats, cpu_s() - cpu
+
+
+def fixed_length():
     with ProcessPoolExecutor(max_workers=WORKERS) as pool:
         today = list(pool.map(_today, SUBSET))
     params = [CraftParams(speed_kts=s) for s, _, _ in SUBSET]
-    subset_jobs = [(p, [a], [f * pitch_frequency(p)], None) for p, (_, a, f) in zip(params, SUBSET)]
-    ours, _ = wave_batches(subset_jobs, workers=WORKERS, max_periods=SUBSET_SETTLE + ANALYSIS, **NEVER)
-    d_forced = max(abs(o[0]["forced_deg"] - r["forced_deg"]) for o, (r, _) in zip(ours, today))
-    d_free = max(abs(o[0]["free_deg"] - r["free_deg"]) for o, (r, _) in zip(ours, today))
-    rel = max(abs(o[0][k] - r[k]) / r[k] for o, (r, _) in zip(ours, today) for k in ("forced_deg", "free_deg"))
+    ours = [wave_runs(p, [a], [f * pitch_frequency(p)], max_periods=SUBSET_SETTLE + ANALYSIS, **NEVER)[0]
+            for p, (_, a, f) in zip(params, SUBSET)]
+    d_forced = max(abs(o["forced_deg"] - r["forced_deg"]) for o, (r, _) in zip(ours, today))
+    d_free = max(abs(o["free_deg"] - r["free_deg"]) for o, (r, _) in zip(ours, today))
+    rel = max(abs(o[k] - r[k]) / r[k] for o, (r, _) in zip(ours, today) for k in ("forced_deg", "free_deg"))
     per_period = [w / (SUBSET_SETTLE + ANALYSIS) for _, w in today]
-    runs_per_speed = len(AMPLITUDES) * len(FACTORS)
-    extrapolated = sum(per_period) * (SETTLE + ANALYSIS) * runs_per_speed / WORKERS
+    extrapolated = sum(per_period) * (SETTLE + ANALYSIS) * len(AMPLITUDES) * len(FACTORS)
 
-    t = time.perf_counter()
-    res, stats = wave_batches(grid_jobs, workers=WORKERS, max_periods=SETTLE + ANALYSIS, **NEVER)
-    wall = time.perf_counter() - t
-    n = sum(len(r) for r in res)
-    print(f"2. default grid, {n} runs of {SETTLE} + {ANALYSIS} periods, {SAMPLES} samples a period, {WORKERS} workers")
-    print(f"   ensemble (DP5(4), tol {TOL:g})    {wall:8.1f} s   ({stats['steps']} steps, {stats['calls']} calls,"
-          f" {stats['evaluations'] / wall / WORKERS:.0f} run-states/s a worker)")
-    print(f"   simulate.wave_point (DOP853)   {extrapolated:8.1f} s   extrapolated from 3 runs of "
+    amps, we, sp = grid()
+    one, stats, cpu_one = _ensemble(amps, we, sp)
+    per_speed = [_ensemble(*(v[sp == s] for v in (amps, we, sp))) for s in SPEEDS]
+    cpu_three = sum(c for _, _, c in per_speed)
+    three = [r for runs, _, _ in per_speed for r in runs]
+    worst = max(abs(a[k] - b[k]) / max(b["forced_deg"], b["free_deg"]) for a, b in zip(one, three) for k in SETTLE_KEYS)
+    print(f"2. default grid, {len(one)} runs of {SETTLE} + {ANALYSIS} periods, {SAMPLES} samples a period, CPU time")
+    print(f"   ensemble, one batch (DP5(4), tol {TOL:g})   {cpu_one:8.1f} s   ({stats['steps']} steps, "
+          f"{stats['calls']} calls, {stats['evaluations'] / cpu_one:.0f} run-states/s)")
+    print(f"   ensemble, one batch per speed          {cpu_three:8.1f} s   ("
+          + ", ".join(f"{s:g} kts {c:.1f} s, {st['steps']} steps" for s, (_, st, c) in zip(SPEEDS, per_speed)) + ")")
+    print(f"   one batch over one per speed           {cpu_one / cpu_three:8.2f}     (largest difference of the "
+          f"forced and self-excited lines: {worst:.1e} of the run's larger line)")
+    print(f"   simulate.wave_point (DOP853)           {extrapolated:8.1f} s   extrapolated from 3 runs of "
           f"{SUBSET_SETTLE} + {ANALYSIS} periods ({', '.join(f'{w:.1f}' for _, w in today)} s)")
-    print(f"   speed ratio                    {extrapolated / wall:8.1f} x")
+    print(f"   DOP853 over one batch                  {extrapolated / cpu_one:8.1f} x")
     print(f"   on those 3 runs: max |forced diff| {d_forced:.2e} deg, max |self-excited diff| {d_free:.2e} deg,"
           f" max relative {rel:.2e}")
 
 
 def _experiment(start, max_periods):
     d = Settings()
-    t = time.perf_counter()
+    cpu, t = cpu_s(), time.perf_counter()
     ds = experiment(CraftParams(), d.speeds_kts, d.amplitudes_ft, d.omega_factors, analysis_periods=d.analysis_periods,
                     samples_per_period=d.samples_per_period, max_periods=max_periods, rel_change=d.rel_change,
-                    workers=WORKERS, start=start)
-    return ds, time.perf_counter() - t
+                    start=start)
+    return ds, time.perf_counter() - t, cpu_s() - cpu
 
 
 def converged():
     d = Settings()
-    ds, wall = _experiment(d.start, d.max_periods)
+    ds, wall, cpu = _experiment(d.start, d.max_periods)
     print(f"3. the chapter's wave runs at its defaults (start {d.start!r}, {d.rel_change:g} between windows of "
-          f"{d.analysis_periods} periods, at most {d.max_periods}), {WORKERS} workers")
-    print(f"   wall time, predictions included {wall:7.1f} s")
+          f"{d.analysis_periods} periods, at most {d.max_periods}), one batch")
+    print(f"   wall and CPU time, predictions included {wall:7.1f} s, {cpu:.1f} s")
     print(f"   settled                        {int(ds.sim_converged.sum()):8d} of {ds.sim_converged.size}"
           f"   ({int(ds.sim_start_cycle.sum())} started on the calm-water cycle)")
     for s in ds.speed_kts.values:
@@ -145,7 +164,7 @@ def converged():
 
 
 def two_starts(ds):
-    trimmed, wall = _experiment("trim", 400)
+    trimmed, wall, _ = _experiment("trim", 400)
     both = (ds.sim_converged == 1) & (trimmed.sim_converged == 1)
     print(f"4. every run started at trim instead (at most 400 periods): {wall:.1f} s, "
           f"{int(trimmed.sim_converged.sum())} of {trimmed.sim_converged.size} settled")
@@ -164,8 +183,7 @@ def two_starts(ds):
 
 def main():
     throughput()
-    grid_jobs = jobs()
-    fixed_length(grid_jobs)
+    fixed_length()
     two_starts(converged())
 
 

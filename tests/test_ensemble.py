@@ -5,6 +5,7 @@ and self-excited pitch amplitudes within max(0.5 % of the reference, 0.002°): f
 (and 0.01° floor) by which a run is judged settled, so integration error cannot decide convergence.
 """
 
+import functools
 import re
 
 import numpy as np
@@ -62,17 +63,47 @@ def test_batched_derivative_is_the_scalar_one_per_run():
             np.testing.assert_allclose([v[i, j] for v in terms], one, rtol=1e-12, atol=1e-12)
 
 
-@pytest.mark.parametrize("speed, amplitude, factor", [(20.0, 0.2, 1.0), (30.0, 0.3, 1.0)])
-def test_batch_agrees_with_tight_dop853(speed, amplitude, factor):
-    """Two runs with the bow seal and keels gapping (the stiff, kinked case), 5 ramp + 5 settle + 5
-    analysed periods, while the self-excited part is still large and growing."""
+def test_a_batch_at_several_speeds_is_each_craft_at_its_own():
+    """Each run's speed (the wave's ``speed_kts``, the loads' ``speed_ft_s``) against the craft built at that
+    speed, run by run: the planing and fin loads and the encounter frequency all follow it."""
+    p = CraftParams(speed_kts=20.0)
+    rng = np.random.default_rng(11)
+    n = 8
+    speeds = np.array([0.0, 5.0, 10.0, 20.0, 25.0, 30.0, 35.0, 40.0])
+    x = trim(p).state[:, None] + rng.normal(0.0, 1.0, (5, n)) * np.array([0.3, 1.0, 0.03, 0.3, 0.01])[:, None]
+    amps, wi, t = rng.uniform(0.05, 0.6, n), rng.uniform(1.0, 3.0, n), rng.uniform(0.0, 30.0, n)
+    batch = contact.RegularWave(amps, wi, 180.0, speed_kts=speeds)
+    f = forces.derivative(p, x, sea=batch, t_s=t, speed_ft_s=1.68 * speeds)
+    for j, s in enumerate(speeds):
+        craft = p.replace(speed_kts=float(s))
+        sea = contact.RegularWave(float(amps[j]), float(wi[j]), 180.0)
+        assert batch.omega_e(p)[j] == pytest.approx(sea.omega_e(craft), rel=1e-15)
+        np.testing.assert_allclose(f[:, j], forces.derivative(craft, x[:, j], sea=sea, t_s=float(t[j])), rtol=1e-12, atol=0)
+    with pytest.raises(ValueError, match=r"speed_kts=-1\.0 must be finite and >= 0 kt"):
+        contact.RegularWave(0.1, 2.0, 180.0, speed_kts=-1.0)
+
+
+GAPPING = [(20.0, 0.2, 1.0), (30.0, 0.3, 1.0)]
+
+
+@functools.cache
+def _tight_reference(speed, amplitude, factor):
+    """DOP853 at rtol 1e-10, one state at a time: 5 ramp + 5 settle + 5 analysed periods."""
     p = CraftParams(speed_kts=speed)
     we = factor * pitch_frequency(p)
     ref_run = wave_run(p, contact.RegularWave(amplitude, _incident(p, we), 180.0), settle_periods=10,
                        analysis_periods=5, samples_per_period=24, ramp_periods=5, rtol=1e-10)
     w = ref_run.window
-    ref = wave_lines(ref_run.time_s[w], np.degrees(ref_run.state[2][w]), ref_run.state[0][w],
-                     ref_run.gap_area_ft2[w], we)
+    return we, wave_lines(ref_run.time_s[w], np.degrees(ref_run.state[2][w]), ref_run.state[0][w],
+                          ref_run.gap_area_ft2[w], we)
+
+
+@pytest.mark.parametrize("speed, amplitude, factor", GAPPING)
+def test_batch_agrees_with_tight_dop853(speed, amplitude, factor):
+    """Two runs with the bow seal and keels gapping (the stiff, kinked case), 5 ramp + 5 settle + 5
+    analysed periods, while the self-excited part is still large and growing."""
+    p = CraftParams(speed_kts=speed)
+    we, ref = _tight_reference(speed, amplitude, factor)
     run = _never_settle(p, [amplitude], [we], ramp_periods=5, analysis_periods=5, max_periods=15)[0]
     assert set(run) == set(WAVE_KEYS) and run["status"] == "ok"
     assert run["periods"] == 10 and run["converged"] is False
@@ -82,6 +113,20 @@ def test_batch_agrees_with_tight_dop853(speed, amplitude, factor):
     assert run["heave_ft"] == pytest.approx(ref["heave_ft"], rel=2e-3)
     assert run["gap_max_ft2"] == pytest.approx(ref["gap_max_ft2"], rel=2e-3)
     assert run["omega_i"] == pytest.approx(_incident(p, we), rel=1e-12)
+
+
+def test_runs_at_two_speeds_in_one_batch_agree_with_tight_dop853():
+    """The two gapping runs above in one batch (the 20-kt run stepping at the 30-kt run's rate), each held
+    to its own speed's reference as tightly as alone."""
+    refs = [_tight_reference(*case) for case in GAPPING]
+    runs = _never_settle(CraftParams(), [a for _, a, _ in GAPPING], [we for we, _ in refs],
+                         speeds_kts=[s for s, _, _ in GAPPING], ramp_periods=5, analysis_periods=5, max_periods=15)
+    for (speed, _, _), run, (we, ref) in zip(GAPPING, runs, refs):
+        assert run["status"] == "ok" and run["periods"] == 10
+        assert run["omega_i"] == pytest.approx(_incident(CraftParams(speed_kts=speed), we), rel=1e-12)
+        for key in ("forced_deg", "free_deg"):
+            assert _agree(run[key], ref[key]), (speed, key, run[key], ref[key])
+        assert run["heave_ft"] == pytest.approx(ref["heave_ft"], rel=2e-3)
 
 
 def test_convergence_criterion_stops_a_settled_run_and_not_an_unsettled_one():

@@ -150,7 +150,7 @@ def test_wave_runs_start_on_the_cycle_where_the_balance_says_it_survives():
     """start="predicted": on the calm-water cycle exactly where the balanced forced solution leaves the pitch
     mode unstable (df_stable = 0: off resonance at 20 kts), at trim where it is stable (at resonance);
     "trim" starts every run at trim; an unknown start is refused naming the valid ones."""
-    kw = dict(analysis_periods=2, max_periods=14, workers=1)
+    kw = dict(analysis_periods=2, max_periods=14)
     runs = experiment(CraftParams(), [20.0], [0.2], [0.8, 1.0], start="predicted", **kw)
     assert runs.df_stable.values.ravel().tolist() == [0, 1]
     assert runs.sim_start_cycle.values.ravel().tolist() == [1, 0]

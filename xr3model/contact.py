@@ -40,7 +40,9 @@ class RegularWave:
 
     ``amplitude_ft``, ``omega_i`` and ``ramp_s`` may also be arrays of one shape: a batch of waves, one
     per run of a batch of states (``ensemble.py``); :meth:`omega_e`, :meth:`kx` and :meth:`elevation`
-    then broadcast over that trailing batch axis.  (A batch is not hashable and has no ``==``.)"""
+    then broadcast over that trailing batch axis.  (A batch is not hashable and has no ``==``.)
+    ``speed_kts``, for such a batch, is the speed of the craft meeting each wave when the runs differ in
+    speed (None: the craft's own ``CraftParams.speed_kts``); it sets the encounter frequency."""
 
     amplitude_ft: float
     omega_i: float
@@ -48,6 +50,7 @@ class RegularWave:
     hull_wavenumber: str = "thesis"
     ramp_s: float = 0.0          # the amplitude grows smoothly from 0 over this time (a gentle start)
     forcing: str = "seals"       # how the wave acts on the hull: one of FORCINGS (see hull_terms)
+    speed_kts: float | None = None
 
     def __post_init__(self):
         a, w, r = (np.asarray(v, dtype=float) for v in (self.amplitude_ft, self.omega_i, self.ramp_s))
@@ -59,6 +62,9 @@ class RegularWave:
         if not np.all(np.isfinite(r) & (r >= 0)):
             raise ValueError(f"ramp_s={self.ramp_s!r} must be finite and >= 0 s")
         check_forcing(self.forcing)
+        v = np.asarray(0.0 if self.speed_kts is None else self.speed_kts, dtype=float)
+        if not np.all(np.isfinite(v) & (v >= 0)):
+            raise ValueError(f"speed_kts={self.speed_kts!r} must be finite and >= 0 kt (or None: the craft's)")
 
     def omega_e(self, p: CraftParams):
         """Encounter frequency (rad/s): a float, or an array for a batch of waves."""
@@ -78,7 +84,8 @@ class RegularWave:
         found = memo.get(p)
         if found is None:
             found = memo[p] = tuple(_read_only(_float_or_array(v)) for v in (
-                waves.encounter_frequency(p, self.omega_i, p.speed_kts, self.heading_deg),
+                waves.encounter_frequency(p, self.omega_i, p.speed_kts if self.speed_kts is None else self.speed_kts,
+                                          self.heading_deg),
                 waves.hull_wavenumber_of(p, self.omega_i, self.heading_deg, self.hull_wavenumber)))
         self.__dict__["_last"] = (p, found)
         return found

@@ -1,12 +1,16 @@
 """Many runs of the non-linear model (ch. II, with the hull–wave contact of ``contact.py``) at once, each
 integrated until it has settled by a criterion rather than for a fixed number of periods.
 
-A batch is the runs that share one :class:`CraftParams` (one speed), in regular ahead seas of their
-own amplitude and encounter frequency, or in calm water from their own start.  Their states stack as
-x of shape (5, N) and ``forces.derivative`` evaluates all N at once: ``contact.wave_terms`` and a
-batch ``contact.RegularWave`` (array amplitude, frequency and ramp) broadcast over that trailing batch
-axis.  Runs of different speeds go in different batches (the speed enters the planing and fin loads
-and the encounter map through ``CraftParams``), one worker process each.
+A batch is the runs of one craft (one :class:`CraftParams` but for the speed), in regular ahead seas
+of their own amplitude, encounter frequency and speed, or in calm water from their own start.  Their
+states stack as x of shape (5, N) and ``forces.derivative`` evaluates all N at once: ``contact.wave_terms``
+and a batch ``contact.RegularWave`` (array amplitude, frequency, ramp and speed) broadcast over that
+trailing batch axis, and the speed of each run enters the planing and fin loads (``forces.loads``).
+A batched call costs about the same for 12 runs as for 36 (261 and 275 µs, against 96 µs for one run
+alone), so the describing-function chapter's 36 runs at three speeds go in one batch, each step set by
+the stiffest run (at 30 kts) and the rejected steps of any one repeated for all, rather than in one
+batch per speed: on its default grid held to 110 periods that took 0.63 of the CPU time of the three
+batches, and 18 081 steps against their 8 098 – 14 545 each (``benchmarks/nonlinear_waves.py``).
 
 Each run in a wave is integrated in its own encounter phase τ = ω_e t, dx/dτ = f(x, τ/ω_e)/ω_e, so all
 runs take the same steps in τ, their whole encounter periods end together and the samples the harmonic
@@ -60,16 +64,14 @@ interpolated linearly within the step — and leaves the batch; the others go on
 from __future__ import annotations
 
 import dataclasses
-from concurrent.futures import Executor
 
 import numpy as np
 from scipy.integrate import RK23, RK45
 
 from . import contact, forces, plenum, waves
 from .analysis import dominant_frequency, wave_lines
-from .params import CraftParams
+from .params import FPS_PER_KNOT, CraftParams
 from .trim import trim
-from .workers import executor
 
 #: Embedded Runge–Kutta pairs (FSAL), their tableaux taken from scipy: Bogacki–Shampine 3(2) and
 #: Dormand–Prince 5(4).
@@ -88,8 +90,9 @@ WAVE_KEYS = ("status", "omega_i", "forced_deg", "half_deg", "second_deg", "free_
 
 
 class Batch:
-    """Runs of one CraftParams: states ``x`` (5, n), each run's clock rate dτ/dt (ω_e in a wave, 1 in
-    calm water) and its wave (a batch ``RegularWave``, or None), stepped together in τ.
+    """Runs of one craft ``p``: states ``x`` (5, n), each run's clock rate dτ/dt (ω_e in a wave, 1 in
+    calm water) and its wave (a batch ``RegularWave``, or None; its ``speed_kts``, if set, the speed of
+    each run in place of ``p``'s), stepped together in τ.
 
     ``ids`` numbers the runs as the caller gave them; ``evaluations`` counts run-states evaluated
     (a batched call of n states counts n) and ``calls`` the calls of ``forces.derivative``."""
@@ -103,6 +106,7 @@ class Batch:
         if self.x.ndim != 2 or self.x.shape[0] != 5 or self.rate.shape != (self.x.shape[1],):
             raise ValueError(f"states of shape {self.x.shape} and rates of shape {self.rate.shape}: need (5, n) and (n,)")
         self.ids = np.arange(self.x.shape[1])
+        self.speed_ft_s = self._speeds()
         self.samples = 0                   # sample intervals integrated: τ = samples × h_sample
         self.h = np.inf                    # the step the controller proposes next (first: one sample)
         self.steps = 0                     # accepted steps
@@ -121,17 +125,25 @@ class Batch:
         self.evaluations += x.shape[1]
         self.calls += 1
         if x.shape[1] == 1:
-            rate = float(self.rate[0])
-            return forces.derivative(self.p, x[:, 0], sea=self._alone(), t_s=tau / rate)[:, None] / rate
-        return forces.derivative(self.p, x, sea=self.sea, t_s=tau / self.rate) / self.rate
+            rate, speed = float(self.rate[0]), None if self.speed_ft_s is None else float(self.speed_ft_s[0])
+            return forces.derivative(self.p, x[:, 0], sea=self._alone(), t_s=tau / rate, speed_ft_s=speed)[:, None] / rate
+        return forces.derivative(self.p, x, sea=self.sea, t_s=tau / self.rate, speed_ft_s=self.speed_ft_s) / self.rate
+
+    def _speeds(self) -> np.ndarray | None:
+        """Each run's speed (ft/s) from its wave's ``speed_kts``; None where the runs go at ``p``'s."""
+        if self.sea is None or self.sea.speed_kts is None:
+            return None
+        return FPS_PER_KNOT * np.asarray(self.sea.speed_kts, dtype=float)
 
     def _alone(self) -> contact.RegularWave | None:
         """The wave of the batch's one run, as a scalar wave (kept until :meth:`keep`)."""
         if self.sea is None:
             return None
         if self._single is None:
+            speed = None if self.sea.speed_kts is None else float(self.sea.speed_kts[0])
             self._single = dataclasses.replace(self.sea, amplitude_ft=float(self.sea.amplitude_ft[0]),
-                                               omega_i=float(self.sea.omega_i[0]), ramp_s=float(self.sea.ramp_s[0]))
+                                               omega_i=float(self.sea.omega_i[0]), ramp_s=float(self.sea.ramp_s[0]),
+                                               speed_kts=speed)
         return self._single
 
     def clearance(self, tau: float, x: np.ndarray) -> np.ndarray:
@@ -148,8 +160,10 @@ class Batch:
         """Drop the runs where ``mask`` is False."""
         self.x, self.rate, self.ids, self._single = self.x[:, mask], self.rate[mask], self.ids[mask], None
         if self.sea is not None:
+            speed = None if self.sea.speed_kts is None else self.sea.speed_kts[mask]
             self.sea = dataclasses.replace(self.sea, amplitude_ft=self.sea.amplitude_ft[mask],
-                                           omega_i=self.sea.omega_i[mask], ramp_s=self.sea.ramp_s[mask])
+                                           omega_i=self.sea.omega_i[mask], ramp_s=self.sea.ramp_s[mask], speed_kts=speed)
+        self.speed_ft_s = self._speeds()
 
     def advance(self, n_samples: int, h_sample: float, tol: float):
         """Integrate over n_samples sample intervals of h_sample in τ, adaptively (module docstring).
@@ -239,13 +253,15 @@ def _check_whole(**values):
             raise ValueError(f"{name}={v!r} must be a whole number >= 1")
 
 
-def wave_runs(p: CraftParams, amplitudes_ft, omegas_e, *, analysis_periods: int = 20, samples_per_period: int = 24,
-              ramp_periods: int = 10, max_periods: int = 300, rel_change: float = 0.02, floor_deg: float = 0.01,
-              tol: float = TOL, method: str = "RK45", stats: dict | None = None,
+def wave_runs(p: CraftParams, amplitudes_ft, omegas_e, *, speeds_kts=None, analysis_periods: int = 20,
+              samples_per_period: int = 24, ramp_periods: int = 10, max_periods: int = 300, rel_change: float = 0.02,
+              floor_deg: float = 0.01, tol: float = TOL, method: str = "RK45", stats: dict | None = None,
               history: list | None = None, x0=None) -> list[dict]:
-    """Runs of the non-linear model from ``x0`` (a state (5,) for every run, or (5, n); default trim) in regular ahead seas (amplitude ``amplitudes_ft[i]``,
-    encounter frequency ``omegas_e[i]``), each ramped in over ``ramp_periods`` and then integrated window
-    by window of ``analysis_periods`` encounter periods until it settles (module docstring).
+    """Runs of the craft ``p`` at speeds ``speeds_kts[i]`` (default ``p.speed_kts`` for all) in regular ahead
+    seas (amplitude ``amplitudes_ft[i]``, encounter frequency ``omegas_e[i]``) from ``x0`` (a state (5,)
+    for every run, or (5, n); default each speed's trim), each ramped in over ``ramp_periods`` and then
+    integrated window by window of ``analysis_periods`` encounter periods until it settles (module
+    docstring).
 
     Returns, per run, the keys of ``simulate.wave_point`` (``status``, ``omega_i`` and the lines of
     ``analysis.wave_lines`` over the last window; only the first two when the run stopped early) and
@@ -261,14 +277,20 @@ def wave_runs(p: CraftParams, amplitudes_ft, omegas_e, *, analysis_periods: int 
         raise ValueError(f"max_periods={max_periods} leaves less than two analysis windows after the ramp "
                          f"({ramp_periods} + 2 × {analysis_periods} periods)")
     _check_criterion(rel_change, floor_deg, tol)
-    amps, we = np.broadcast_arrays(np.asarray(amplitudes_ft, dtype=float), np.asarray(omegas_e, dtype=float))
-    amps, we = amps.ravel().copy(), we.ravel().copy()
+    amps, we, speeds = (v.ravel().copy() for v in np.broadcast_arrays(
+        np.asarray(amplitudes_ft, dtype=float), np.asarray(omegas_e, dtype=float),
+        np.asarray(p.speed_kts if speeds_kts is None else speeds_kts, dtype=float)))
     if not np.all(we > 0):
         raise ValueError(f"omegas_e={omegas_e!r}: every encounter frequency must be > 0")
-    wi = waves.incident_frequencies(p, we, p.speed_kts, 180.0)[..., 0]
-    sea = contact.RegularWave(amps, wi, 180.0, ramp_s=ramp_periods * 2 * np.pi / we)
+    wi = waves.incident_frequencies(p, we, speeds, 180.0)[..., 0]
+    sea = contact.RegularWave(amps, wi, 180.0, ramp_s=ramp_periods * 2 * np.pi / we,
+                              speed_kts=None if speeds_kts is None else speeds)
     n = len(amps)
-    initial = trim(p).state if x0 is None else np.asarray(x0, dtype=float)
+    if x0 is None:
+        at = {s: trim(p.replace(speed_kts=float(s))).state for s in np.unique(speeds)}
+        initial = np.stack([at[s] for s in speeds], axis=1)
+    else:
+        initial = np.asarray(x0, dtype=float)
     batch = Batch(p, np.broadcast_to(initial.reshape(5, -1), (5, n)), we, sea, method)
     if history is not None:
         history[:] = [[] for _ in range(n)]
@@ -358,32 +380,3 @@ def limit_cycles(p: CraftParams, x0, *, window_s: float = 30.0, sample_s: float 
         batch.keep(keep)
     batch.report(stats)
     return out
-
-
-def _wave_job(args):
-    p, amps, omegas, x0, kw = args
-    stats: dict = {}
-    return wave_runs(p, amps, omegas, stats=stats, x0=x0, **kw), stats
-
-
-def wave_batches(jobs, *, workers: int = 2, pool: Executor | None = None, **kw) -> tuple[list[list[dict]], dict]:
-    """:func:`wave_runs` (keywords ``kw``) of several batches ``jobs`` = [(CraftParams, amplitudes_ft,
-    omegas_e, x0 or None), ...], e.g. one per speed, in the executor ``pool`` or else in ``workers``
-    processes of their own (in this process for one), the fastest speed first: the faster the craft, the
-    stiffer its gap leak and the more steps its batch takes (9 267, 13 306 and 23 896 at 10, 20 and 30 kts
-    on the default grid), so the longest batch does not start last.  Returns (the runs of each batch, in the order of ``jobs``; the summed
-    ``evaluations``, ``calls`` and ``steps``)."""
-    if pool is None:
-        with executor(workers, len(jobs)) as own:
-            return wave_batches(jobs, pool=own, **kw)
-    args = [(p, a, w, x0, kw) for p, a, w, x0 in jobs]
-    fastest_first = sorted(range(len(args)), key=lambda i: -args[i][0].speed_kts)
-    futures = {i: pool.submit(_wave_job, args[i]) for i in fastest_first}
-    try:
-        done = [futures[i].result() for i in range(len(args))]
-    except BaseException:
-        for f in futures.values():                      # a failed batch: the others are not waited for
-            f.cancel()
-        raise
-    stats = {k: sum(s.get(k, 0) for _, s in done) for k in ("evaluations", "calls", "steps")}
-    return [runs for runs, _ in done], stats

@@ -1,8 +1,8 @@
 """The non-linear model in regular waves beside the linear and describing-function predictions.
 
-:func:`experiment` runs the non-linear model (``ensemble.wave_runs``: the runs of one speed integrated
-together, each until it settles) over speed × wave amplitude × encounter frequency, one worker process
-per speed, and sets beside each run the linear response of
+:func:`experiment` runs the non-linear model (``ensemble.wave_runs``: all runs integrated together as one
+batch, each until it settles) over speed × wave amplitude × encounter frequency, and sets beside each
+run the linear response of
 the thesis's model (with the seal contact forcing the non-linear model has) and the harmonic-balance
 solution of :func:`gapping.forced` about the exact linearisation; :func:`calm_water` compares
 the predicted self-excited pitch cycle in calm water with simulation.  Frequencies are given as
@@ -12,7 +12,6 @@ multiples of each speed's linear pitch frequency, so every speed is sampled acro
 from __future__ import annotations
 
 import dataclasses
-from concurrent.futures import Executor
 
 import numpy as np
 import xarray as xr
@@ -57,8 +56,8 @@ def predictions(p: CraftParams, amplitude_ft: float, omega_e: float, models=None
 
 def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, analysis_periods: int = 20,
                samples_per_period: int = 24, max_periods: int = 300, rel_change: float = 0.02,
-               workers: int = 2, pool: Executor | None = None, start: str = "predicted") -> xr.Dataset:
-    """Simulations (``ensemble.wave_runs``: every run of one speed integrated together, each until its
+               start: str = "predicted") -> xr.Dataset:
+    """Simulations (``ensemble.wave_runs``: every run integrated together in one batch, each until its
     forced and self-excited pitch lines change by less than ``rel_change`` between two analysis windows,
     or ``max_periods``) and predictions over (speed_kts, amplitude_ft, omega_factor).
 
@@ -72,8 +71,7 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, a
     20 periods).  The start is meant to decide only how long a run takes to settle; on the default grid
     the forced lines of the two starts agree to well under the criterion, and a self-excited part that
     drifts slowly can pass the criterion from both sides a few percent apart (``benchmarks/nonlinear_waves.py``
-    prints both, run by run).  The batches run in ``pool`` when one is given (an executor the caller shares
-    with other work), else in ``workers`` processes of their own (in this process for one)."""
+    prints both, run by run)."""
     if start not in START:
         raise ValueError(f"start={start!r}: valid are {', '.join(START)}")
     speeds, amps, factors = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (speeds_kts, amplitudes_ft, omega_factors))
@@ -88,7 +86,7 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, a
                 sim_ok=np.zeros(shape, np.int8), sim_converged=np.zeros(shape, np.int8),
                 sim_periods=np.zeros(shape, np.int32), sim_start_cycle=np.zeros(shape, np.int8))
     omega_e = np.stack([np.reshape(f * wp[s], shape[1:]) for s in speeds])
-    jobs = []
+    x0 = []
     for i, s in enumerate(speeds):
         lm, ex = models = linearize(trim(params[s])), exact_model(params[s])
         for j in range(len(a)):
@@ -100,19 +98,17 @@ def experiment(base: CraftParams, speeds_kts, amplitudes_ft, omega_factors, *, a
             np.ones(len(a), bool) if start == "cycle" else data["df_stable"][i].ravel() == 0
         data["sim_start_cycle"][i] = on.reshape(shape[1:])
         at_trim = lm.op.state[:, None]
-        x0 = np.where(on, on_cycle(ex, c)[:, None], at_trim) if on.any() else at_trim
-        jobs.append((params[s], a, f * wp[s], x0))
-    batches, _ = ensemble.wave_batches(jobs, workers=workers, pool=pool, analysis_periods=analysis_periods,
-                                       samples_per_period=samples_per_period, max_periods=max_periods,
-                                       rel_change=rel_change)
-    for i, runs in enumerate(batches):
-        for j, sim in enumerate(runs):
-            idx = (i,) + np.unravel_index(j, shape[1:])
-            data["sim_ok"][idx] = int(sim["status"] == "ok")
-            data["sim_converged"][idx] = int(sim["converged"])
-            data["sim_periods"][idx] = sim["periods"]
-            for k in SIM_KEYS:
-                data[k][idx] = sim.get(k, np.nan)
+        x0.append(np.where(on, on_cycle(ex, c)[:, None], at_trim) if on.any() else np.repeat(at_trim, len(a), axis=1))
+    runs = ensemble.wave_runs(base, np.tile(a, len(speeds)), omega_e.ravel(), speeds_kts=np.repeat(speeds, len(a)),
+                              x0=np.concatenate(x0, axis=1), analysis_periods=analysis_periods,
+                              samples_per_period=samples_per_period, max_periods=max_periods, rel_change=rel_change)
+    for n, sim in enumerate(runs):
+        idx = np.unravel_index(n, shape)
+        data["sim_ok"][idx] = int(sim["status"] == "ok")
+        data["sim_converged"][idx] = int(sim["converged"])
+        data["sim_periods"][idx] = sim["periods"]
+        for k in SIM_KEYS:
+            data[k][idx] = sim.get(k, np.nan)
     dims = ("speed_kts", "amplitude_ft", "omega_factor")
     return xr.Dataset({k: (dims, v) for k, v in data.items()},
                       coords={"speed_kts": speeds, "amplitude_ft": amps, "omega_factor": factors,

@@ -66,20 +66,19 @@ def gap_element(ratio) -> xr.Dataset:
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
-    """The calm-water cycles, the prediction curves (13 s and 7 s alone at the defaults) and the wave runs
-    (one batch per speed, 23–48 s) share one pool of ``s.workers`` processes (this process for one); the
-    gap element and the runs' own predictions and starts are computed here."""
+    """The wave runs (one batch, with their predictions and starts), the calm-water cycles and the prediction
+    curves share one pool of ``s.workers`` processes (this process for one), the longest first; the gap
+    element is computed here."""
     element = gap_element(np.linspace(0.05, 3.0, 120))
-    with executor(s.workers, 2 + len(s.speeds_kts)) as pool:
+    with executor(s.workers, 3) as pool:
+        runs = pool.submit(nonlinear_waves.experiment, p, s.speeds_kts, s.amplitudes_ft, s.omega_factors,
+                           analysis_periods=s.analysis_periods, samples_per_period=s.samples_per_period,
+                           max_periods=s.max_periods, rel_change=s.rel_change, start=s.start)
         calm = pool.submit(nonlinear_waves.calm_water, p, s.speeds_kts, window_s=s.lc_window_s, max_s=s.lc_max_s,
                            rel_change=s.rel_change)
         curves = pool.submit(nonlinear_waves.df_curves, p, s.speeds_kts, s.amplitudes_ft,
                              np.geomspace(0.6, 1.6, s.curve_points))
-        runs = nonlinear_waves.experiment(p, s.speeds_kts, s.amplitudes_ft, s.omega_factors,
-                                          analysis_periods=s.analysis_periods, samples_per_period=s.samples_per_period,
-                                          max_periods=s.max_periods, rel_change=s.rel_change, pool=pool,
-                                          start=s.start)
-        stages = [element, calm.result(), runs, curves.result()]
+        stages = [element, calm.result(), runs.result(), curves.result()]
     return finish(xr.merge(stages), "describing_function", p, s)
 
 
