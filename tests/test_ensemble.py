@@ -129,6 +129,24 @@ def test_runs_at_two_speeds_in_one_batch_agree_with_tight_dop853():
         assert run["heave_ft"] == pytest.approx(ref["heave_ft"], rel=2e-3)
 
 
+def test_a_run_takes_the_same_steps_in_any_batch():
+    """Each run steps on its own error, so the 20-kt gapping run is the same alone and beside a stiffer 30-kt
+    run and a 10-kt one (rounding apart: 1e-8, where steps shared by the batch, set by its worst run, moved
+    the lines by about 1e-4), and in a batch of its own it is the one-run path to the last bit."""
+    (speed, amplitude, factor), stiffer = GAPPING
+    we = factor * pitch_frequency(CraftParams(speed_kts=speed))
+    others = [(stiffer[1], stiffer[2] * pitch_frequency(CraftParams(speed_kts=stiffer[0])), stiffer[0]),
+              (0.1, 0.8 * pitch_frequency(CraftParams(speed_kts=10.0)), 10.0)]
+    kw = dict(ramp_periods=5, analysis_periods=5, max_periods=15)
+    alone = _never_settle(CraftParams(), [amplitude], [we], speeds_kts=[speed], **kw)[0]
+    amps, omegas, speeds = zip((amplitude, we, speed), *others)
+    together = _never_settle(CraftParams(), amps, omegas, speeds_kts=speeds, **kw)[0]
+    for key in ("forced_deg", "free_deg", "heave_ft", "gap_max_ft2"):
+        assert together[key] == pytest.approx(alone[key], rel=1e-8), key
+    scalar = _never_settle(CraftParams(speed_kts=speed), [amplitude], [we], **kw)[0]
+    assert all(scalar[key] == alone[key] for key in ("forced_deg", "free_deg", "heave_ft"))
+
+
 def test_convergence_criterion_stops_a_settled_run_and_not_an_unsettled_one():
     p = CraftParams(speed_kts=10.0)
     wp = pitch_frequency(p)

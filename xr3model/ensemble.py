@@ -6,23 +6,28 @@ of their own amplitude, encounter frequency and speed, or in calm water from the
 states stack as x of shape (5, N) and ``forces.derivative`` evaluates all N at once: ``contact.wave_terms``
 and a batch ``contact.RegularWave`` (array amplitude, frequency, ramp and speed) broadcast over that
 trailing batch axis, and the speed of each run enters the planing and fin loads (``forces.loads``).
-A batched call costs about the same for 12 runs as for 36 (261 and 275 µs, against 96 µs for one run
-alone), so the describing-function chapter's 36 runs at three speeds go in one batch, each step set by
-the stiffest run (at 30 kts) and the rejected steps of any one repeated for all, rather than in one
-batch per speed: on its default grid held to 110 periods that took 0.63 of the CPU time of the three
-batches, and 18 081 steps against their 8 098 – 14 545 each (``benchmarks/nonlinear_waves.py``).
+A batched call costs about the same for 12 runs as for 36 (273 and 290 µs, against 101 µs for one run
+alone), so the describing-function chapter's 36 runs at three speeds go in one batch rather than one
+batch per speed: on its default grid held to 110 periods that took 0.44 of the CPU time of the three
+batches (``benchmarks/nonlinear_waves.py``).
 
 Each run in a wave is integrated in its own encounter phase τ = ω_e t, dx/dτ = f(x, τ/ω_e)/ω_e, so all
-runs take the same steps in τ, their whole encounter periods end together and the samples the harmonic
-fit needs fall on step points (no interpolation).  In calm water τ = t.
+runs' whole encounter periods end at the same τ and the samples the harmonic fit needs fall at the
+same phases, on step points (no interpolation).  In calm water τ = t.
 
 Integrator: an embedded Runge–Kutta pair, Dormand–Prince 5(4) (the tableau of scipy's ``RK45``),
-written out here because no scipy integrator does what a batch needs: one step size for the batch, set
-by the worst run's error (max over runs of each run's RMS error, where ``solve_ivp`` on the stacked 5N
-system would take an RMS over all runs and so let one run's error dilute among N), steps clipped to
-land on every sample phase (the samples are step points, not interpolated), and a run frozen the
-moment its plenum meets the water while the others go on (``solve_ivp`` has one terminal event for
-the whole system).  The error is scaled by ``tol`` × (|x| + 1 ft, 1 ft/s, 0.1 rad, 1 rad/s, 1 slug).
+written out here because no scipy integrator does what a batch needs: each run its own step size, set
+by its own error (``solve_ivp`` on the stacked 5N system would take one step for all and an RMS error
+over all runs, letting one run's error dilute among N), one call evaluating every run's stage at that
+run's own phase; steps clipped to land on every sample phase (the samples are step points, not
+interpolated), a run through its window's samples waiting for the others; and a run frozen the moment
+its plenum meets the water while the others go on (``solve_ivp`` has one terminal event for the whole
+system).  A run thus takes the steps it would take alone, whatever batch it is in: its lines do not
+depend on the other runs (to rounding, 1e-8 or better; one run alone is the scalar path to the last bit),
+and a batch takes as many steps as its most demanding run, not the union of every run's (on the default
+grid at 110 periods, 14 473 steps against 13 777 for the 10-kt runs alone, where one step for the
+batch, set by its worst run, took 18 081).  The error is scaled by ``tol`` × (|x| + 1 ft, 1 ft/s,
+0.1 rad, 1 rad/s, 1 slug).
 Measured on the default grid's runs:
 
 * the right-hand side is only piecewise smooth — sidewall and seal contact and the gap leak switch on
@@ -95,7 +100,8 @@ class Batch:
     each run in place of ``p``'s), stepped together in τ.
 
     ``ids`` numbers the runs as the caller gave them; ``evaluations`` counts run-states evaluated
-    (a batched call of n states counts n) and ``calls`` the calls of ``forces.derivative``."""
+    (a batched call of n states counts n), ``calls`` the calls of ``forces.derivative`` and ``steps`` the
+    batch's steps (each a step, accepted or not, of every run still stepping)."""
 
     def __init__(self, p: CraftParams, x0: np.ndarray, rate: np.ndarray, sea: contact.RegularWave | None,
                  method: str = "RK45"):
@@ -108,8 +114,8 @@ class Batch:
         self.ids = np.arange(self.x.shape[1])
         self.speed_ft_s = self._speeds()
         self.samples = 0                   # sample intervals integrated: τ = samples × h_sample
-        self.h = np.inf                    # the step the controller proposes next (first: one sample)
-        self.steps = 0                     # accepted steps
+        self.h = np.full(self.x.shape[1], np.inf)   # each run's next proposed step (first: one sample)
+        self.steps = 0                     # batch steps (see the class docstring)
         self.evaluations = 0
         self.calls = 0
         self._single = None                # the scalar wave of a batch of one run (_alone)
@@ -118,15 +124,16 @@ class Batch:
     def size(self) -> int:
         return self.x.shape[1]
 
-    def rate_of_change(self, tau: float, x: np.ndarray) -> np.ndarray:
-        """dx/dτ = f(x, t = τ/rate)/rate for every run (``forces.derivative`` on the stacked states; one run
-        alone — a calm-water cycle, the last run of a batch — as a plain state: 85 µs a call where a
-        batch of one took 212 µs)."""
+    def rate_of_change(self, tau: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """dx/dτ = f(x, t = τ/rate)/rate for every run at its own phase τ (``forces.derivative`` on the stacked
+        states; one run alone — a calm-water cycle, the last run of a batch — as a plain state: 85 µs a call
+        where a batch of one took 212 µs)."""
         self.evaluations += x.shape[1]
         self.calls += 1
         if x.shape[1] == 1:
             rate, speed = float(self.rate[0]), None if self.speed_ft_s is None else float(self.speed_ft_s[0])
-            return forces.derivative(self.p, x[:, 0], sea=self._alone(), t_s=tau / rate, speed_ft_s=speed)[:, None] / rate
+            return forces.derivative(self.p, x[:, 0], sea=self._alone(), t_s=float(tau[0]) / rate,
+                                     speed_ft_s=speed)[:, None] / rate
         return forces.derivative(self.p, x, sea=self.sea, t_s=tau / self.rate, speed_ft_s=self.speed_ft_s) / self.rate
 
     def _speeds(self) -> np.ndarray | None:
@@ -146,8 +153,8 @@ class Batch:
                                                speed_kts=speed)
         return self._single
 
-    def clearance(self, tau: float, x: np.ndarray) -> np.ndarray:
-        """``plenum.clearance`` (ft³) of every run at phase ``tau``: the model holds while it is positive."""
+    def clearance(self, tau: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """``plenum.clearance`` (ft³) of every run at its phase ``tau``: the model holds while it is positive."""
         cushion = contact.hull_terms(self.p, self.sea, tau / self.rate)[0]
         return plenum.clearance(self.p, x[0] + self.p.zs_ft, x[2], cushion)
 
@@ -158,7 +165,7 @@ class Batch:
 
     def keep(self, mask: np.ndarray) -> None:
         """Drop the runs where ``mask`` is False."""
-        self.x, self.rate, self.ids, self._single = self.x[:, mask], self.rate[mask], self.ids[mask], None
+        self.x, self.rate, self.ids, self.h, self._single = self.x[:, mask], self.rate[mask], self.ids[mask], self.h[mask], None
         if self.sea is not None:
             speed = None if self.sea.speed_kts is None else self.sea.speed_kts[mask]
             self.sea = dataclasses.replace(self.sea, amplitude_ft=self.sea.amplitude_ft[mask],
@@ -166,7 +173,8 @@ class Batch:
         self.speed_ft_s = self._speeds()
 
     def advance(self, n_samples: int, h_sample: float, tol: float):
-        """Integrate over n_samples sample intervals of h_sample in τ, adaptively (module docstring).
+        """Integrate over n_samples sample intervals of h_sample in τ, each run with its own adaptive steps
+        (module docstring).
 
         Returns (samples, tau, stopped): the states (n_samples + 1, 5, n) at the sample phases ``tau``
         (the first the state on entry), and per run the τ at which it was frozen (NaN: it was not) with
@@ -176,51 +184,55 @@ class Batch:
         samples = np.empty((n_samples + 1, 5, n))
         samples[0] = self.x
         tau_stop, why = np.full(n, np.nan), np.full(n, "", dtype=object)
-        live = np.ones(n)                                   # 1 for runs integrated, 0 for frozen ones
+        frozen = np.zeros(n, bool)
+        reached = np.zeros(n, int)                          # sample phases each run has landed on
         rk = METHODS[self.method]
         a, b, c, e, last = rk.A, rk.B, rk.C, rk.E, rk.n_stages
         exponent = -1.0 / (rk.error_estimator_order + 1)
         k = np.empty((last + 1, 5, n))
         first = self.samples * h_sample
-        tau = first
+        tau = np.full(n, first)
         with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
             k[last] = self.rate_of_change(tau, self.x)
             g0 = self.clearance(tau, self.x)
-            for i in range(n_samples):
-                end = first + (i + 1) * h_sample
-                while tau < end:
-                    h = min(self.h, end - tau)
-                    x = self.x
-                    k[0] = k[last]
-                    for s in range(1, last):
-                        dx = (a[s, :s] @ k[:s].reshape(s, -1)).reshape(x.shape)
-                        k[s] = live * self.rate_of_change(tau + c[s] * h, x + h * dx)
-                    x1 = x + h * (b @ k[:last].reshape(last, -1)).reshape(x.shape)
-                    k[last] = live * self.rate_of_change(tau + h, x1)
-                    scale = tol * (_SCALE + np.maximum(np.abs(x), np.abs(x1)))
-                    err = np.sqrt(np.mean((h * (e @ k.reshape(last + 1, -1)).reshape(x.shape) / scale) ** 2, axis=0))
-                    g1 = self.clearance(tau + h, x1)
-                    bad = (live > 0) & ~(np.all(np.isfinite(x1), axis=0) & np.isfinite(err))
-                    if bad.any() and h > _H_MIN * h_sample:
-                        self.h, k[last] = h / 4, k[0]         # a stage left the model (V_b ≤ 0): a shorter step
-                        continue
-                    hit = (live > 0) & ~bad & (g1 <= 0)
-                    worst = float(np.max(np.where(live > 0, np.where(bad | hit, 0.0, err), 0.0)))
-                    factor = _SAFETY * worst ** exponent if worst > 0 else _GROW
-                    if worst > 1:
-                        self.h, k[last] = h * max(_SHRINK, factor), k[0]
-                        continue
-                    if bad.any() or hit.any():
-                        tau_stop[bad], why[bad] = tau, "non-finite"
-                        tau_stop[hit], why[hit] = tau + h * g0[hit] / (g0[hit] - g1[hit]), "plenum"
-                        stop = bad | hit
-                        x1[:, stop], g1[stop], live[stop], k[last][:, stop] = x[:, stop], g0[stop], 0.0, 0.0
-                    clipped = h < self.h
-                    self.h = max(self.h, h * min(_GROW, factor)) if clipped else h * min(_GROW, factor)
-                    self.x, g0 = x1, g1
-                    tau = end if h == end - tau else tau + h
-                    self.steps += 1
-                samples[i + 1] = self.x
+            while (stepping := ~frozen & (reached < n_samples)).any():
+                live = stepping.astype(float)               # a run through its samples or frozen waits (h = 0)
+                target = first + (reached + 1) * h_sample
+                h = np.where(stepping, np.minimum(self.h, target - tau), 0.0)
+                x = self.x
+                k[0] = k[last]
+                for s in range(1, last):
+                    dx = (a[s, :s] @ k[:s].reshape(s, -1)).reshape(x.shape)
+                    k[s] = live * self.rate_of_change(tau + c[s] * h, x + h * dx)
+                x1 = x + h * (b @ k[:last].reshape(last, -1)).reshape(x.shape)
+                k[last] = live * self.rate_of_change(tau + h, x1)
+                scale = tol * (_SCALE + np.maximum(np.abs(x), np.abs(x1)))
+                err = np.sqrt(np.mean((h * (e @ k.reshape(last + 1, -1)).reshape(x.shape) / scale) ** 2, axis=0))
+                g1 = self.clearance(tau + h, x1)
+                bad = stepping & ~(np.all(np.isfinite(x1), axis=0) & np.isfinite(err))
+                shorter = bad & (h > _H_MIN * h_sample)     # a stage left the model (V_b ≤ 0): a shorter step
+                hit = stepping & ~bad & (g1 <= 0)
+                factor = np.where(err > 0, _SAFETY * err ** exponent, _GROW)
+                rejected = stepping & ~bad & ~hit & (err > 1)
+                stop_bad = bad & ~shorter
+                tau_stop[stop_bad], why[stop_bad] = tau[stop_bad], "non-finite"
+                tau_stop[hit] = (tau + h * g0 / (g0 - g1))[hit]
+                why[hit] = "plenum"
+                frozen |= stop_bad | hit
+                accepted = stepping & ~bad & ~hit & ~rejected
+                grown = h * np.minimum(_GROW, factor)
+                self.h = np.select([shorter, rejected, accepted & (h < self.h), accepted],
+                                   [h / 4, h * np.maximum(_SHRINK, factor), np.maximum(self.h, grown), grown], self.h)
+                self.x = np.where(accepted, x1, x)
+                g0 = np.where(accepted, g1, g0)
+                k[last] = np.where(accepted, k[last], k[0])  # FSAL: a run not moved keeps its derivative
+                landed = accepted & (h == target - tau)
+                tau = np.where(landed, target, np.where(accepted, tau + h, tau))
+                samples[reached[landed] + 1, :, np.flatnonzero(landed)] = self.x[:, landed].T
+                reached += landed
+                self.steps += 1
+        for j in np.flatnonzero(frozen):                    # a frozen run holds its last valid state
+            samples[reached[j] + 1:, :, j] = self.x[:, j]
         self.samples += n_samples
         return samples, first + h_sample * np.arange(n_samples + 1), (tau_stop, why)
 
