@@ -38,12 +38,3 @@ def golden_run(tmp_path_factory):
             (folder / "done").write_text("\n".join(params) + "\n")
         fcntl.flock(lock, fcntl.LOCK_UN)
     return folder
-
-
-def pytest_collection_modifyitems(items):
-    """The golden run's file (tests/test_studies.py, 130–150 s under its fixture) first and the book built from
-    it (tests/test_book.py) last, the others between in their own order: under pytest-xdist's ``loadfile`` without
-    its reordering (pyproject's addopts) that chain, the suite's longest, starts at once on one worker while
-    the other takes the rest, instead of after the files xdist would send before it."""
-    rank = {"test_studies.py": 0, "test_book.py": 2}
-    items.sort(key=lambda item: rank.get(item.path.name, 1))
