@@ -112,7 +112,6 @@ class Batch:
         if self.x.ndim != 2 or self.x.shape[0] != 5 or self.rate.shape != (self.x.shape[1],):
             raise ValueError(f"states of shape {self.x.shape} and rates of shape {self.rate.shape}: need (5, n) and (n,)")
         self.ids = np.arange(self.x.shape[1])
-        self.speed_ft_s = self._speeds()
         self.samples = 0                   # sample intervals integrated: τ = samples × h_sample
         self.h = np.full(self.x.shape[1], np.inf)   # each run's next proposed step (first: one sample)
         self.steps = 0                     # batch steps (see the class docstring)
@@ -136,7 +135,8 @@ class Batch:
                                      speed_ft_s=speed)[:, None] / rate
         return forces.derivative(self.p, x, sea=self.sea, t_s=tau / self.rate, speed_ft_s=self.speed_ft_s) / self.rate
 
-    def _speeds(self) -> np.ndarray | None:
+    @property
+    def speed_ft_s(self) -> np.ndarray | None:
         """Each run's speed (ft/s) from its wave's ``speed_kts``; None where the runs go at ``p``'s."""
         if self.sea is None or self.sea.speed_kts is None:
             return None
@@ -170,7 +170,6 @@ class Batch:
             speed = None if self.sea.speed_kts is None else self.sea.speed_kts[mask]
             self.sea = dataclasses.replace(self.sea, amplitude_ft=self.sea.amplitude_ft[mask],
                                            omega_i=self.sea.omega_i[mask], ramp_s=self.sea.ramp_s[mask], speed_kts=speed)
-        self.speed_ft_s = self._speeds()
 
     def advance(self, n_samples: int, h_sample: float, tol: float):
         """Integrate over n_samples sample intervals of h_sample in τ, each run with its own adaptive steps

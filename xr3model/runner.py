@@ -275,10 +275,10 @@ def is_current(study: str, chapter: Path) -> bool:
 
 
 #: Studies started first by :func:`run_all`, in this order, when no earlier run of theirs says how long they take
-#: (a fresh clone): the describing-function chapter's non-linear runs take as long as all the others together
-#: (130–140 s against 5–21 s each in the main job here), and of the others the longest go first, so the slot
-#: beside it does not end on a 20-s study (ride_control started last ended a fresh main job 6 s after the
-#: describing-function chapter).
+#: (a fresh clone): the describing-function chapter's non-linear runs take nearly as long as all the others
+#: together (75–88 s against 4–20 s each in the main job here), and of the others the longest go first, so
+#: the slot beside it does not end on a 20-s study (ride_control started last once ended a fresh main job 6 s
+#: after the describing-function chapter).
 LONGEST = ("describing_function", "ride_control", "irregular_nonlinear", "root_locus", "sea_trial", "irregular_seas")
 
 
