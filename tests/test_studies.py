@@ -31,20 +31,20 @@ def executed(golden_run):
 
 
 @pytest.mark.parametrize("study", [s for s in runner.golden_parameters() if s not in runner.GATHERING])
-def test_study_matches_its_golden_dataset(executed, study):
-    ds = executed[1][study]
+def test_study_matches_its_golden_dataset(golden, study):
+    ds = io.open_dataset(golden(study) / "results" / f"{study}.nc")
     assert_annotated(ds)
     assert ds.attrs["param_weight_lbf"] > 0 and ds.attrs["git_commit"] and len(ds.attrs["environment_lock_sha256"]) == 64
     assert ds.attrs["command"].startswith(f"xr3 studies run {study}")
     runner.compare_golden(ds, io.open_dataset(runner.GOLDEN / f"{study}.nc"), study)
 
 
-def test_golden_comparison_fails_on_a_deliberate_change(executed):
-    golden = io.open_dataset(runner.GOLDEN / "trim_table.nc")
-    changed = executed[1]["trim_table"].copy(deep=True)
+def test_golden_comparison_fails_on_a_deliberate_change(golden):
+    stored = io.open_dataset(runner.GOLDEN / "trim_table.nc")
+    changed = io.open_dataset(golden("trim_table") / "results" / "trim_table.nc").copy(deep=True)
     changed["draft_in"] = changed.draft_in * (1 + 1e-5)
     with pytest.raises(AssertionError):
-        runner.compare_golden(changed, golden, "trim_table")
+        runner.compare_golden(changed, stored, "trim_table")
 
 
 def test_golden_comparison_holds_each_value_to_its_variables_scale():
