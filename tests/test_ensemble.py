@@ -1,11 +1,13 @@
 """The batched integrator (``xr3model.ensemble``) against the scalar model and scipy's DOP853.
 
-Agreement with the tight reference (DOP853 at rtol 1e-10, one state at a time) is asked of the forced
+Agreement with the tight reference (DOP853 at rtol 1e-8, one state at a time) is asked of the forced
 and self-excited pitch amplitudes within max(0.5 % of the reference, 0.002°): four times inside the 2 %
 (and 0.01° floor) by which a run is judged settled, so integration error cannot decide convergence.
+The reference's own error is four decades below that: against DOP853 at rtol 1e-10 its forced,
+self-excited, heave and gap lines differ by at most 5.1e-7 of their values in the two gapping runs below
+(measured 2026-12-22; rtol 1e-10 took 2.4 times the CPU).
 """
 
-import functools
 import re
 
 import numpy as np
@@ -86,47 +88,38 @@ def test_a_batch_at_several_speeds_is_each_craft_at_its_own():
 GAPPING = [(20.0, 0.2, 1.0), (30.0, 0.3, 1.0)]
 
 
-@functools.cache
 def _tight_reference(speed, amplitude, factor):
-    """DOP853 at rtol 1e-10, one state at a time: 5 ramp + 5 settle + 5 analysed periods."""
+    """DOP853 at rtol 1e-8, one state at a time: 5 ramp + 5 settle + 5 analysed periods."""
     p = CraftParams(speed_kts=speed)
     we = factor * pitch_frequency(p)
     ref_run = wave_run(p, contact.RegularWave(amplitude, _incident(p, we), 180.0), settle_periods=10,
-                       analysis_periods=5, samples_per_period=24, ramp_periods=5, rtol=1e-10)
+                       analysis_periods=5, samples_per_period=24, ramp_periods=5, rtol=1e-8)
     w = ref_run.window
     return we, wave_lines(ref_run.time_s[w], np.degrees(ref_run.state[2][w]), ref_run.state[0][w],
                           ref_run.gap_area_ft2[w], we)
 
 
-@pytest.mark.parametrize("speed, amplitude, factor", GAPPING)
-def test_batch_agrees_with_tight_dop853(speed, amplitude, factor):
+def test_batch_agrees_with_tight_dop853_alone_and_together():
     """Two runs with the bow seal and keels gapping (the stiff, kinked case), 5 ramp + 5 settle + 5
-    analysed periods, while the self-excited part is still large and growing."""
-    p = CraftParams(speed_kts=speed)
-    we, ref = _tight_reference(speed, amplitude, factor)
-    run = _never_settle(p, [amplitude], [we], ramp_periods=5, analysis_periods=5, max_periods=15)[0]
-    assert set(run) == set(WAVE_KEYS) and run["status"] == "ok"
-    assert run["periods"] == 10 and run["converged"] is False
-    assert ref["gap_max_ft2"] > 2.0 and ref["free_deg"] > 1.0
-    for key in ("forced_deg", "free_deg"):
-        assert _agree(run[key], ref[key]), (key, run[key], ref[key])
-    assert run["heave_ft"] == pytest.approx(ref["heave_ft"], rel=2e-3)
-    assert run["gap_max_ft2"] == pytest.approx(ref["gap_max_ft2"], rel=2e-3)
-    assert run["omega_i"] == pytest.approx(_incident(p, we), rel=1e-12)
-
-
-def test_runs_at_two_speeds_in_one_batch_agree_with_tight_dop853():
-    """The two gapping runs above in one batch (the 20-kt run stepping at the 30-kt run's rate), each held
-    to its own speed's reference as tightly as alone."""
+    analysed periods, while the self-excited part is still large and growing: each in a batch of its own,
+    then both in one batch (each run at its own speed), each held to its own speed's reference."""
     refs = [_tight_reference(*case) for case in GAPPING]
-    runs = _never_settle(CraftParams(), [a for _, a, _ in GAPPING], [we for we, _ in refs],
-                         speeds_kts=[s for s, _, _ in GAPPING], ramp_periods=5, analysis_periods=5, max_periods=15)
-    for (speed, _, _), run, (we, ref) in zip(GAPPING, runs, refs):
-        assert run["status"] == "ok" and run["periods"] == 10
-        assert run["omega_i"] == pytest.approx(_incident(CraftParams(speed_kts=speed), we), rel=1e-12)
-        for key in ("forced_deg", "free_deg"):
-            assert _agree(run[key], ref[key]), (speed, key, run[key], ref[key])
-        assert run["heave_ft"] == pytest.approx(ref["heave_ft"], rel=2e-3)
+    kw = dict(ramp_periods=5, analysis_periods=5, max_periods=15)
+    alone = [_never_settle(CraftParams(speed_kts=speed), [amplitude], [we], **kw)[0]
+             for (speed, amplitude, _), (we, _) in zip(GAPPING, refs)]
+    together = _never_settle(CraftParams(), [a for _, a, _ in GAPPING], [we for we, _ in refs],
+                             speeds_kts=[s for s, _, _ in GAPPING], **kw)
+    for (speed, _, _), (we, ref) in zip(GAPPING, refs):
+        assert ref["gap_max_ft2"] > 2.0 and ref["free_deg"] > 1.0
+    for how, runs in (("alone", alone), ("together", together)):
+        for (speed, _, _), run, (we, ref) in zip(GAPPING, runs, refs):
+            assert set(run) == set(WAVE_KEYS) and run["status"] == "ok", (how, speed)
+            assert run["periods"] == 10 and run["converged"] is False, (how, speed)
+            for key in ("forced_deg", "free_deg"):
+                assert _agree(run[key], ref[key]), (how, speed, key, run[key], ref[key])
+            assert run["heave_ft"] == pytest.approx(ref["heave_ft"], rel=2e-3), (how, speed)
+            assert run["gap_max_ft2"] == pytest.approx(ref["gap_max_ft2"], rel=2e-3), (how, speed)
+            assert run["omega_i"] == pytest.approx(_incident(CraftParams(speed_kts=speed), we), rel=1e-12)
 
 
 def test_a_run_takes_the_same_steps_in_any_batch():
@@ -150,16 +143,21 @@ def test_a_run_takes_the_same_steps_in_any_batch():
 def test_convergence_criterion_stops_a_settled_run_and_not_an_unsettled_one():
     p = CraftParams(speed_kts=10.0)
     wp = pitch_frequency(p)
-    settled, early = wave_runs(p, [0.1, 0.05], [0.8 * wp, 1.0 * wp], max_periods=50)
+    windows = []
+    settled, early = wave_runs(p, [0.1, 0.05], [0.8 * wp, 1.0 * wp], max_periods=70, history=windows)
     assert settled["converged"] is True and settled["periods"] == 30        # windows 10-30 and 30-50 agree
-    assert early["converged"] is False and early["periods"] == 30           # gave up at max_periods
-    # one window further on, the settled run's lines are still within the criterion, and the unsettled
-    # run's self-excited part (a decaying transient) has moved by more than it allows
-    later, further = _never_settle(p, [0.1, 0.05], [0.8 * wp, 1.0 * wp], max_periods=70)
-    assert later["periods"] == further["periods"] == 50
+    assert early["converged"] is False and early["periods"] == 50           # gave up at max_periods
+    assert [end for end, *_ in windows[0]] == [30, 50] and [end for end, *_ in windows[1]] == [30, 50, 70]
+    assert (settled["forced_deg"], settled["free_deg"]) == windows[0][-1][1:]
+    # the unsettled run's self-excited part (a decaying transient) moved by more than the criterion allows
+    # between each pair of windows
+    for (_, _, before), (_, _, after) in zip(windows[1], windows[1][1:]):
+        assert abs(after - before) > max(0.02 * after, 0.01)
+    # one window further on, the settled run's lines are still within the criterion
+    later = _never_settle(p, [0.1], [0.8 * wp], max_periods=70)[0]
+    assert later["periods"] == 50
     for key in ("forced_deg", "free_deg"):
         assert abs(later[key] - settled[key]) <= max(0.02 * later[key], 0.01)
-    assert abs(further["free_deg"] - early["free_deg"]) > 0.02
 
 
 def test_plenum_contact_stops_only_that_run():
