@@ -2,6 +2,7 @@
 
 import ast
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -133,11 +134,11 @@ def test_bad_settings_stop_the_run_before_anything_is_written(tmp_path):
 
 
 def test_the_command_attribute_reruns_verbatim_to_the_same_bytes(tmp_path):
-    """A list-valued parameter included: the command is run as written, by a shell, and rewrites the
-    identical file."""
+    """A list-valued parameter included: the dataset written by the notebook's one call, made here in this
+    process, names a command; run as written, by a shell, through papermill, it rewrites the identical file."""
     first = tmp_path / "first"
-    runner.run("trim_table", {"speed_max_kts": 20.0, "speed_step_kts": 10.0, "sweep_weights_lbf": [6000.0, 6500.0]},
-               output=first / "trim_table.ipynb", results_dir=first)
+    study.from_notebook("trim_table", {"speed_max_kts": 20.0, "speed_step_kts": 10.0,
+                                       "sweep_weights_lbf": [6000.0, 6500.0], "results_dir": str(first)})
     command = io.open_dataset(first / "trim_table.nc").attrs["command"]
     assert "-p sweep_weights_lbf '[6000.0, 6500.0]'" in command
     second = tmp_path / "second"
@@ -161,10 +162,10 @@ def test_the_gathering_pages_need_no_craft():
 
 
 # --- nothing half-written, nothing silently ignored (issue 14, items 3 and 7) ----------------------------
-def test_a_failed_run_keeps_the_previous_chapter_and_the_book_refuses_it(tmp_path, monkeypatch):
+def test_a_failed_run_keeps_the_previous_chapter_and_the_book_refuses_it(short_chapter, tmp_path, monkeypatch):
     chapters, results = tmp_path / "chapters", tmp_path / "results"
-    good = runner.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1}, output=chapters / "time_validation.ipynb",
-                      results_dir=results)
+    chapters.mkdir()
+    good = Path(shutil.copy(short_chapter[0], chapters / "time_validation.ipynb"))
     before = good.read_bytes()
     # a value the settings accept but the physics refuses: the run fails inside the notebook
     with pytest.raises(runner.StudyError, match="failed: .*wstep_lbf"):
@@ -203,13 +204,12 @@ def test_the_book_checks_every_chapter_it_is_not_told_is_current(tmp_path, monke
     assert checked == ["time_validation", "trim_table"]
 
 
-def test_a_chapter_made_from_other_inputs_is_stale(tmp_path):
+def test_a_chapter_made_from_other_inputs_is_stale(short_chapter, tmp_path):
     """The results_dir parameter is honoured (the dataset is there), and a chapter is current only for the
     inputs it was made from."""
-    chapters, results = tmp_path / "chapters", tmp_path / "elsewhere"
-    nb = runner.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1, "results_dir": str(results)},
-                    output=chapters / "time_validation.ipynb")
+    made, results = short_chapter
     assert (results / "time_validation.nc").exists()
+    nb = Path(shutil.copy(made, tmp_path / "time_validation.ipynb"))
     assert runner.is_current("time_validation", nb)
     import nbformat
     book = nbformat.read(nb, as_version=4)
@@ -273,8 +273,6 @@ print(json.dumps({name: how for name, how, _ in done}))
 def test_the_main_job_reruns_exactly_the_studies_whose_inputs_changed(tmp_path):
     """``xr3 all``'s loop on two cheap studies in a scratch checkout (XR3_ROOT): both run (two at a time),
     then both are reused, then a changed notebook reruns that study alone."""
-    import shutil
-
     import nbformat
     root = tmp_path / "root"
     (root / "studies").mkdir(parents=True)
