@@ -173,25 +173,24 @@ def test_every_page_reads_well_in_chromium(built_book, shots):
             for label, width in WIDTHS.items():
                 context = browser.new_context(viewport={"width": width, "height": 900},
                                               is_mobile=label == "phone", has_touch=label == "phone")
-                for rel in pages(built_book):
-                    page = context.new_page()
-                    bad, loaded = [], {}
-                    page.on("console", lambda m, bad=bad: m.type == "error" and bad.append(f"console: {m.text}"))
-                    page.on("pageerror", lambda e, bad=bad: bad.append(f"script error: {e}"))
-                    page.on("requestfailed", lambda r, bad=bad: bad.append(f"failed {r.url}"))
-                    page.on("request", lambda r, bad=bad: not r.url.startswith((base, "data:", "blob:"))
-                            and bad.append(f"outside {r.url}"))
+                # one tab per width, each page loaded in turn; the listeners report to the page being read
+                page, now = context.new_page(), {}
 
-                    def response(r, bad=bad, loaded=loaded):
-                        if r.status >= 400:
-                            bad.append(f"{r.status} {r.url}")
-                        try:
-                            loaded[r.url] = len(r.body())
-                        except Exception:              # a redirect or an aborted body: nothing loaded
-                            pass
-                    page.on("response", response)
-                    # "load": every script, style and image of the page is in; the equations are SVG from the build
-                    # (no script typesets them), so the half-second network quiet of "networkidle" would only wait
+                def response(r):
+                    if r.status >= 400:
+                        now["bad"].append(f"{r.status} {r.url}")
+                    try:
+                        now["loaded"][r.url] = len(r.body())
+                    except Exception:                  # a redirect or an aborted body: nothing loaded
+                        pass
+                page.on("console", lambda m: m.type == "error" and now["bad"].append(f"console: {m.text}"))
+                page.on("pageerror", lambda e: now["bad"].append(f"script error: {e}"))
+                page.on("requestfailed", lambda r: now["bad"].append(f"failed {r.url}"))
+                page.on("request", lambda r: not r.url.startswith((base, "data:", "blob:"))
+                        and now["bad"].append(f"outside {r.url}"))
+                page.on("response", response)
+                for rel in pages(built_book):
+                    bad, loaded = now["bad"], now["loaded"] = [], {}
                     page.goto(base + rel, wait_until="load")
                     page.evaluate("document.fonts.ready.then(() => true)")
                     m = page.evaluate(CHECKS_JS)
@@ -219,7 +218,6 @@ def test_every_page_reads_well_in_chromium(built_book, shots):
                     measured[f"{label} {rel}"] = {k: v for k, v in m.items() if k != "text"} | {
                         "bytes": weight, "problems": bad}
                     problems += [f"{label} {rel}: {b}" for b in bad]
-                    page.close()
                 context.close()
             browser.close()
     finally:
