@@ -5,7 +5,7 @@ and self-excited pitch amplitudes within max(0.5 % of the reference, 0.002°): f
 (and 0.01° floor) by which a run is judged settled, so integration error cannot decide convergence.
 The reference's own error is four decades below that: against DOP853 at rtol 1e-10 its forced,
 self-excited, heave and gap lines differ by at most 5.1e-7 of their values in the two gapping runs below
-(measured 2026-12-22; rtol 1e-10 took 2.4 times the CPU).
+(measured 2026-12-22: 13.7 CPU-s for the two at rtol 1e-8, 28.3 at 1e-10).
 """
 
 import re
