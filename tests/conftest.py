@@ -89,6 +89,7 @@ def pytest_collection_modifyitems(items):
     items.sort(key=lambda item: "golden" not in item.fixturenames or "golden_run" in item.fixturenames)
 
 
+@pytest.hookimpl(optionalhook=True)                 # a hook of pytest-xdist, absent under -p no:xdist
 def pytest_xdist_make_scheduler(config, log):
     """Tests go to the xdist workers one at a time, except tests/test_book.py, whose tests share the book
     built from the golden runs and go to one worker together, first (the largest unit). (``--dist

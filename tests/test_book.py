@@ -190,7 +190,8 @@ def test_every_page_reads_well_in_chromium(built_book, shots):
                         and now["bad"].append(f"outside {r.url}"))
                 page.on("response", response)
                 for rel in pages(built_book):
-                    bad, loaded = now["bad"], now["loaded"] = [], {}
+                    now.update(bad=[], loaded={})
+                    bad, loaded = now["bad"], now["loaded"]
                     page.goto(base + rel, wait_until="load")
                     page.evaluate("document.fonts.ready.then(() => true)")
                     m = page.evaluate(CHECKS_JS)
