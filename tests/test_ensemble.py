@@ -177,6 +177,30 @@ def test_plenum_contact_stops_only_that_run():
         assert small[key] == pytest.approx(alone[key], rel=1e-3, abs=1e-4)
 
 
+def test_a_state_that_leaves_the_model_stops_only_that_run(monkeypatch):
+    """A run whose right-hand side turns non-finite from t = 5 s (poisoned here; in the model, a stage with
+    V_b ≤ 0) has its steps shortened down to the smallest, then is frozen with the time of its last valid
+    state; the run beside it is the same run alone."""
+    p = CraftParams(speed_kts=20.0)
+    we, poisoned, t_bad = pitch_frequency(p), 0.123, 5.0
+    derivative = forces.derivative
+
+    def leaving(p, x, sea=None, t_s=0.0, speed_ft_s=None):
+        f = derivative(p, x, sea=sea, t_s=t_s, speed_ft_s=speed_ft_s)
+        gone = sea is not None and (np.asarray(sea.amplitude_ft) == poisoned) & (np.asarray(t_s) > t_bad)
+        return np.where(gone, np.nan, f)
+    kw = dict(ramp_periods=5, analysis_periods=5, max_periods=15)
+    alone = wave_runs(p, [0.1], [we], **kw)[0]
+    monkeypatch.setattr(forces, "derivative", leaving)
+    bad, other = wave_runs(p, [poisoned, 0.1], [we, we], **kw)
+    t_stop = float(re.fullmatch(r"integration failed \(non-finite state\) at t = ([0-9.]+) s", bad["status"]).group(1))
+    assert abs(t_stop - t_bad) <= 0.006                                      # printed to 0.01 s
+    assert bad["converged"] is False and bad["periods"] == int(t_stop * we / (2 * np.pi)) and "forced_deg" not in bad
+    assert other["status"] == "ok" and other["periods"] == alone["periods"]
+    for key in ("forced_deg", "free_deg", "heave_ft"):
+        assert other[key] == pytest.approx(alone[key], rel=1e-8), key
+
+
 def test_limit_cycle_settles_to_the_scalar_run():
     p = CraftParams(speed_kts=30.0)
     x0 = trim(p).state.copy()
