@@ -1,5 +1,7 @@
 """The gap's describing function with bias, harmonic balance, and the non-linear model in waves."""
 
+import math
+
 import control
 import numpy as np
 import pytest
@@ -44,6 +46,15 @@ def test_gap_at_zero_swing_is_the_local_slope(bias, slope):
     """At a = 0 the element is g = max(0, −r) about r_0: its slope (0 on the seal, −1 in the gap) and g(r_0)."""
     for n1, mean in (gap_describing_function(0.0, bias), gap_describing_function(np.zeros(1), np.full(1, bias))):
         assert float(np.ravel(n1)[0]) == slope and float(np.ravel(mean)[0]) == max(0.0, -bias)
+
+
+@pytest.mark.parametrize("shape", ["scalar", "array"])
+@pytest.mark.parametrize("amplitude, bias, words", [(math.nan, 0.2, r"amplitude=nan"), (-0.1, 0.2, r"amplitude=-0\.1"),
+                                                    (math.inf, 0.2, r"amplitude=inf"), (0.3, math.nan, r"bias=nan")])
+def test_a_gap_input_that_is_not_a_finite_swing_is_refused(amplitude, bias, words, shape):
+    args = (amplitude, bias) if shape == "scalar" else (np.array([0.3, amplitude]), np.array([0.1, bias]))
+    with pytest.raises(ValueError, match=words):
+        gap_describing_function(*args)
 
 
 def test_quadratic_damping_df_against_quadrature():
