@@ -78,9 +78,7 @@ def golden_run(golden):
     from xr3model import runner
     studies = [s for s in runner.golden_parameters() if s not in runner.GATHERING]
     busy = [s for s in reversed(studies) if golden(s, wait=False) is None]
-    for study in busy + [s for s in runner.golden_parameters() if s in runner.GATHERING]:
-        folder = golden(study)
-    return folder
+    return [golden(s) for s in busy + list(runner.GATHERING)][-1]
 
 
 def pytest_collection_modifyitems(items):

@@ -109,7 +109,7 @@ def test_batch_agrees_with_tight_dop853_alone_and_together():
              for (speed, amplitude, _), (we, _) in zip(GAPPING, refs)]
     together = _never_settle(CraftParams(), [a for _, a, _ in GAPPING], [we for we, _ in refs],
                              speeds_kts=[s for s, _, _ in GAPPING], **kw)
-    for (speed, _, _), (we, ref) in zip(GAPPING, refs):
+    for _, ref in refs:
         assert ref["gap_max_ft2"] > 2.0 and ref["free_deg"] > 1.0
     for how, runs in (("alone", alone), ("together", together)):
         for (speed, _, _), run, (we, ref) in zip(GAPPING, runs, refs):

@@ -63,20 +63,21 @@ def gap_describing_function(amplitude, bias):
         return _gap_lines(a, r0, s, math.asin, math.sqrt)
     a = np.asarray(amplitude, dtype=float)
     r0 = np.asarray(bias, dtype=float)
-    if not (np.all((a >= 0) & np.isfinite(a)) and np.all(np.isfinite(r0))):
-        bad_a, bad_r = a[~((a >= 0) & np.isfinite(a))], r0[~np.isfinite(r0)]
-        _refuse(float(bad_a.flat[0]) if bad_a.size else 0.0, float(bad_r.flat[0]) if bad_r.size else 0.0)
+    if not (np.all(np.isfinite(a) & (a >= 0)) and np.all(np.isfinite(r0))):
+        _refuse(a, r0)
     # sin β; at a = 0 the bias alone decides: never a gap (r_0 ≥ 0) or always one (r_0 < 0)
     s = np.where(a > 0, np.minimum(np.maximum(r0 / np.where(a > 0, a, 1.0), -1.0), 1.0), np.where(r0 < 0, -1.0, 1.0))
     return _gap_lines(a, r0, s, np.arcsin, np.sqrt)
 
 
-def _refuse(amplitude: float, bias: float):
-    """The error for a gap input that is not a finite swing ≥ 0 about a finite mean (a silent N_1 otherwise:
-    NaN > 0 is False, which reads as no swing)."""
-    if not 0.0 <= amplitude < math.inf:
-        raise ValueError(f"amplitude={amplitude!r}: the swing of the gap input must be finite and >= 0 (ft)")
-    raise ValueError(f"bias={bias!r}: the mean of the gap input must be finite (ft)")
+def _refuse(amplitude, bias):
+    """The error for a gap input (floats or arrays) that is not a finite swing ≥ 0 about a finite mean, naming
+    its first such value (a silent N_1 otherwise: NaN > 0 is False, which reads as no swing)."""
+    a, r0 = np.ravel(amplitude), np.ravel(bias)
+    bad = a[~(np.isfinite(a) & (a >= 0))]
+    if bad.size:
+        raise ValueError(f"amplitude={float(bad[0])!r}: the swing of the gap input must be finite and >= 0 (ft)")
+    raise ValueError(f"bias={float(r0[~np.isfinite(r0)][0])!r}: the mean of the gap input must be finite (ft)")
 
 
 def _gap_lines(a, r0, s, arcsin, sqrt):
