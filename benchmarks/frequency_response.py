@@ -23,8 +23,9 @@ import tracemalloc  # noqa: E402
 import control  # noqa: E402
 import numpy as np  # noqa: E402
 
-from xr3model import CraftParams, linearize, trim  # noqa: E402
-from xr3model.response import _models, _outputs, frequency_response  # noqa: E402
+from xr3model import CraftParams, linearize
+from xr3model.model.trim import trim  # noqa: E402
+from xr3model.frequency.response import _models, _outputs, frequency_response  # noqa: E402
 
 
 def best(fn, repeat=5):

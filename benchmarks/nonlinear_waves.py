@@ -1,4 +1,4 @@
-"""Benchmark: the batched non-linear runs in regular waves (xr3model.ensemble) against today's scalar path.
+"""Benchmark: the batched non-linear runs in regular waves (xr3model.timedomain.ensemble) against today's scalar path.
 
     .venv/bin/python benchmarks/nonlinear_waves.py
 
@@ -37,12 +37,15 @@ from concurrent.futures import ProcessPoolExecutor  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from xr3model import CraftParams, contact, forces, trim, waves  # noqa: E402
+from xr3model import CraftParams
+from xr3model.model import contact, forces
+from xr3model.model.trim import trim
+from xr3model.sea import waves  # noqa: E402
 from xr3model.params import FPS_PER_KNOT  # noqa: E402
-from xr3model.ensemble import SETTLE_KEYS, TOL, wave_runs  # noqa: E402
-from xr3model.chapters.describing_function import Settings  # noqa: E402
-from xr3model.nonlinear_waves import experiment, pitch_frequency  # noqa: E402
-from xr3model.simulate import wave_point  # noqa: E402
+from xr3model.timedomain.ensemble import SETTLE_KEYS, TOL, wave_runs  # noqa: E402
+from xr3model.study.chapters.describing_function import Settings  # noqa: E402
+from xr3model.nonlinear.regular_waves import experiment, pitch_frequency  # noqa: E402
+from xr3model.timedomain.simulate import wave_point  # noqa: E402
 
 SPEEDS, AMPLITUDES, FACTORS = (10.0, 20.0, 30.0), (0.05, 0.1, 0.2, 0.3), (0.8, 1.0, 1.25)
 SETTLE, ANALYSIS, SAMPLES, WORKERS = 90, 20, 24, 2

@@ -1,6 +1,7 @@
 import pytest
 
-from xr3model import CraftParams, linearize, trim
+from xr3model import CraftParams, linearize
+from xr3model.model.trim import trim
 
 
 @pytest.fixture(scope="session")
@@ -48,7 +49,7 @@ def golden(tmp_path_factory):
     tests/golden/params.json into the shared folder ``golden-run`` (``chapters/``, executed notebooks, and
     ``results/``, datasets); returns the folder, or None when ``wait`` is False and another worker is
     running the study."""
-    from xr3model import runner
+    from xr3model.pipeline import runner
     folder, params = _shared(tmp_path_factory) / "golden-run", runner.golden_parameters()
 
     def run(study, wait=True):
@@ -62,7 +63,7 @@ def golden(tmp_path_factory):
 def short_chapter(tmp_path_factory):
     """A short time_validation run (0.3 s of craft time) through papermill, made once per session
     (:func:`once`), its results_dir given as a parameter: (chapter, results folder). Copy it to change it."""
-    from xr3model import runner
+    from xr3model.pipeline import runner
     folder = _shared(tmp_path_factory) / "short-run"
     chapter, results = folder / "chapters" / "time_validation.ipynb", folder / "elsewhere"
     once(tmp_path_factory, "short-run", lambda: runner.run(
@@ -75,7 +76,7 @@ def golden_run(golden):
     """Every study run with its golden parameters (``golden``): the studies from the last one back,
     passing over those another worker is running (tests/test_studies.py asks for them one at a time from
     the first), then those, then the gathering pages, which read every study's dataset."""
-    from xr3model import runner
+    from xr3model.pipeline import runner
     studies = [s for s in runner.golden_parameters() if s not in runner.GATHERING]
     busy = [s for s in reversed(studies) if golden(s, wait=False) is None]
     return [golden(s) for s in busy + list(runner.GATHERING)][-1]

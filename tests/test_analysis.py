@@ -6,9 +6,7 @@ Each tolerance is argued from the discretisation (sample spacing, grid step, FFT
 import numpy as np
 import pytest
 
-from xr3model.analysis import (crossing_frequency, dominant_frequency, harmonics, local_extrema, peak_frequency,
-                               self_excited_line, wave_lines,
-                               slope_per_octave, zero_crossings)
+from xr3model.series import crossing_frequency, dominant_frequency, harmonics, local_extrema, peak_frequency, self_excited_line, wave_lines, slope_per_octave, zero_crossings
 
 
 # --- zero crossings ---------------------------------------------------------------------------------

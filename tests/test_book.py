@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pytest
 
-from xr3model import runner
+from xr3model.pipeline import runner
 
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")

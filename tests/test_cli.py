@@ -10,11 +10,12 @@ import sys
 
 import pytest
 
-from xr3model import cli, thesis
+from xr3model.pipeline import cli
+from xr3model.thesis import statements
 
 
 def xr3(*args):
-    return subprocess.run([sys.executable, "-m", "xr3model.cli", *args], capture_output=True, text=True, timeout=120)
+    return subprocess.run([sys.executable, "-m", "xr3model.pipeline.cli", *args], capture_output=True, text=True, timeout=120)
 
 
 def main(capsys, *args):
@@ -33,7 +34,7 @@ def test_trim_json_is_one_object_with_the_thesis_pressure():
     data = json.loads(out.stdout)                                     # exactly one JSON document
     assert {"pbbar_lbf_ft2", "draft_in", "theta_deg", "mb_slug", "residual_force_lbf",
             "residual_moment_ft_lbf", "eigenvalues", "modes"} <= set(data)
-    assert data["pbbar_lbf_ft2"] == pytest.approx(thesis.TRIM_TABLE_LINEAR["pbbar_lbf_ft2"].value, abs=0.01)
+    assert data["pbbar_lbf_ft2"] == pytest.approx(statements.TRIM_TABLE_LINEAR["pbbar_lbf_ft2"].value, abs=0.01)
     assert abs(data["residual_force_lbf"]) < 1e-6 and abs(data["residual_moment_ft_lbf"]) < 1e-6
     assert len(data["eigenvalues"]) == 5 and all(len(e) == 2 for e in data["eigenvalues"])
     assert {m["name"] for m in data["modes"]} == {"heave-pressure", "pitch", "real"}

@@ -5,7 +5,10 @@ from dataclasses import fields
 
 import numpy as np
 
-from xr3model import CraftParams, contact, forces, trim, waves
+from xr3model import CraftParams
+from xr3model.model import contact, forces
+from xr3model.model.trim import trim
+from xr3model.sea import waves
 
 
 def _surface(amplitude, ramp, omega_e, kx, x, t):

@@ -4,10 +4,14 @@ rise and a tilt of the water must satisfy, and the linear forcing against the no
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, contact, forces, forcing, linearize, trim, waves
-from xr3model.contact import RegularWave
-from xr3model.response import frequency_response
-from xr3model.linear import numerical_jacobian
+from xr3model import CraftParams, linearize
+from xr3model.model import contact, forces
+from xr3model.frequency import forcing
+from xr3model.model.trim import trim
+from xr3model.sea import waves
+from xr3model.model.contact import RegularWave
+from xr3model.frequency.response import frequency_response
+from xr3model.model.linear import numerical_jacobian
 
 Z, ZDOT, THETA, OMEGA, MB = range(5)
 ROWS = [ZDOT, OMEGA, MB]

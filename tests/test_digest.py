@@ -1,4 +1,4 @@
-"""xr3model.digest: a content hash of every input of a study run (parameters, notebook, package source, lock)."""
+"""xr3model.study.digest: a content hash of every input of a study run (parameters, notebook, package source, lock)."""
 
 import json
 import os
@@ -9,10 +9,10 @@ from pathlib import Path
 
 import pytest
 
-from xr3model import digest, runner
+from xr3model.study import digest
+from xr3model.pipeline import runner
 
-PACKAGE_DIR = Path(digest.__file__).resolve().parent
-LOCK = PACKAGE_DIR.parent / "environment-lock.txt"
+from xr3model.paths import LOCK, PACKAGE_DIR
 
 
 @pytest.fixture(scope="module")
@@ -65,7 +65,7 @@ def test_canonical_form():
 
 def test_same_inputs_same_digest_in_another_process():
     params = {"speed_kts": 12.345678901234, "speeds_kts": [10.0, 20.0], "n_frequencies": 50}
-    code = "import json, sys; from xr3model import digest; print(digest.study_digest('bode_ahead', json.loads(sys.argv[1])))"
+    code = "import json, sys; from xr3model.study import digest; print(digest.study_digest('bode_ahead', json.loads(sys.argv[1])))"
     seed = "1" if os.environ.get("PYTHONHASHSEED") != "1" else "2"           # another process, another hash seed
     out = subprocess.run([sys.executable, "-c", code, json.dumps(params)], capture_output=True, text=True,
                          timeout=120, env={**os.environ, "PYTHONHASHSEED": seed})
@@ -85,7 +85,7 @@ def tree(tmp_path):
 
 def test_a_module_in_the_closure_counts_and_one_outside_does_not(tree):
     closure = digest.module_closure("bode_ahead", root=tree)
-    assert "xr3model.response" in closure and "xr3model.cli" not in closure
+    assert "xr3model.frequency.response" in closure and "xr3model.pipeline.cli" not in closure
     params = {"speed_kts": 20.0}
     base = digest.study_digest("bode_ahead", params, root=tree)
 
@@ -97,10 +97,10 @@ def test_a_module_in_the_closure_counts_and_one_outside_does_not(tree):
         finally:
             path.write_bytes(before)
 
-    assert changed(tree / "xr3model" / "response.py", "\n# touched\n")
+    assert changed(tree / "xr3model" / "frequency" / "response.py", "\n# touched\n")
     assert changed(tree / "xr3model" / "__init__.py", "\n# touched\n")          # runs on any import
-    assert not changed(tree / "xr3model" / "cli.py", "\n# touched\n")
-    assert not changed(tree / "xr3model" / "sweeps.py", "\n# touched\n")
+    assert not changed(tree / "xr3model" / "pipeline" / "cli.py", "\n# touched\n")
+    assert not changed(tree / "xr3model" / "pipeline" / "sweeps.py", "\n# touched\n")
     assert changed(tree / "environment-lock.txt", "\n# touched\n")
     assert changed(tree / "xr3model" / "data" / "loads_and_motions_step.csv", "\n")   # thesis.py reads it
     assert digest.study_digest("bode_ahead", params, root=tree) == base
@@ -118,19 +118,17 @@ def test_a_module_in_the_closure_counts_and_one_outside_does_not(tree):
 
 
 def test_a_chapter_module_joins_the_closure(tree):
-    chapters = tree / "xr3model" / "chapters"
-    chapters.mkdir(exist_ok=True)
-    (chapters / "__init__.py").touch()
-    (chapters / "wavelength_nulls.py").write_text("from ..gapping import GapState\n")
+    chapters = tree / "xr3model" / "study" / "chapters"
+    (chapters / "wavelength_nulls.py").write_text("from ...nonlinear.gapping import GapState\n")
     closure = digest.module_closure("wavelength_nulls", root=tree)
-    assert {"xr3model.chapters", "xr3model.chapters.wavelength_nulls", "xr3model.gapping"} <= set(closure)
+    assert {"xr3model.study.chapters", "xr3model.study.chapters.wavelength_nulls", "xr3model.nonlinear.gapping"} <= set(closure)
 
 
 @pytest.mark.parametrize("study", ["bode_ahead", "bode_cross", "bode_following", "wavelength_nulls"])
 def test_frequency_response_studies_need_the_response_and_not_the_gapping(study):
     closure = digest.module_closure(study)
     # the linear frequency response (response.py); the nonlinear gapping model is describing_function's
-    assert "xr3model.response" in closure and "xr3model.linear" in closure
-    assert "xr3model.gapping" not in closure and "xr3model.nonlinear_waves" not in closure
-    assert not {"xr3model.cli", "xr3model.sweeps"} & set(closure)
-    assert "xr3model.gapping" in digest.module_closure("describing_function")
+    assert "xr3model.frequency.response" in closure and "xr3model.model.linear" in closure
+    assert "xr3model.nonlinear.gapping" not in closure and "xr3model.nonlinear.regular_waves" not in closure
+    assert not {"xr3model.pipeline.cli", "xr3model.pipeline.sweeps"} & set(closure)
+    assert "xr3model.nonlinear.gapping" in digest.module_closure("describing_function")

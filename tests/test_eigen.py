@@ -3,9 +3,11 @@
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, forces, linearize, trim
-from xr3model.eigen import follow, sweep, track
-from xr3model.linear import numerical_jacobian
+from xr3model import CraftParams, linearize
+from xr3model.model import forces
+from xr3model.model.trim import trim
+from xr3model.model.eigen import follow, sweep, track
+from xr3model.model.linear import numerical_jacobian
 
 
 def test_follow_keeps_crossing_branches_apart():
@@ -66,10 +68,10 @@ def test_pitch_unstable_speed_against_a_root_of_the_growth_rate():
     """The chapter's instability speed, interpolated on its 0.5-kt grid, against brentq on the pitch mode's
     real part of the linearised model at each speed (no grid): within a tenth of the grid step."""
     from scipy.optimize import brentq
-    from xr3model import study
-    from xr3model.chapters.root_locus import pitch_unstable_speed
+    from xr3model.study import registry
+    from xr3model.study.chapters.root_locus import pitch_unstable_speed
     grid = {"speed_max_kts": 12.0, "xcp_values_ft": [0.4], "fin_areas_ft2": [0.0], "cla_values": [1.5]}
-    p, ds = study.resolve("root_locus", grid)[0], study.run("root_locus", grid)
+    p, ds = registry.resolve("root_locus", grid)[0], registry.run("root_locus", grid)
 
     def growth(v):
         return {m.name: m for m in linearize(trim(p.replace(speed_kts=v))).modes()}["pitch"].eigenvalue.real
@@ -80,12 +82,12 @@ def test_pitch_unstable_speed_against_a_root_of_the_growth_rate():
 def test_pitch_frequencies_quoted_by_the_chapter_against_the_modes_at_each_speed():
     """The prose's ω_n, read off the tracked sweep, against the pitch mode of the model linearised at each
     speed on its own (planing, and C_la = 0 at a speed of its own); NaN where the grid lacks a speed."""
-    from xr3model import study
-    from xr3model.chapters.root_locus import pitch_frequencies
+    from xr3model.study import registry
+    from xr3model.study.chapters.root_locus import pitch_frequencies
     grid = {"speed_max_kts": 20.0, "speed_step_kts": 2.0, "xcp_values_ft": [0.4], "fin_areas_ft2": [0.0],
             "cla_values": [1.5, 0.0]}
-    p = study.resolve("root_locus", grid)[0]
-    got = pitch_frequencies(study.run("root_locus", grid), p)
+    p = registry.resolve("root_locus", grid)[0]
+    got = pitch_frequencies(registry.run("root_locus", grid), p)
 
     def wn(v, cla):
         return {m.name: m for m in linearize(trim(p.replace(speed_kts=v, cla=cla))).modes()}["pitch"].omega_n_rad_s
@@ -94,5 +96,5 @@ def test_pitch_frequencies_quoted_by_the_chapter_against_the_modes_at_each_speed
     for key, v in (("first", 0.0), ("at_10kts", 10.0), ("at_20kts", 20.0), ("last", 20.0)):
         assert got[key] == pytest.approx(wn(v, p.cla), rel=1e-9), key
     assert got["no_planing"] == pytest.approx(wn(7.0, 0.0), rel=1e-6)
-    odd = pitch_frequencies(study.run("root_locus", {**grid, "speed_step_kts": 3.0, "cla_values": [1.5]}), p)
+    odd = pitch_frequencies(registry.run("root_locus", {**grid, "speed_step_kts": 3.0, "cla_values": [1.5]}), p)
     assert np.isnan(odd["at_10kts"]) and np.isnan(odd["at_20kts"]) and np.isnan(odd["no_planing"])

@@ -1,4 +1,4 @@
-"""The batched integrator (``xr3model.ensemble``) against the scalar model and scipy's DOP853.
+"""The batched integrator (``xr3model.timedomain.ensemble``) against the scalar model and scipy's DOP853.
 
 Agreement with the tight reference (DOP853 at rtol 1e-8, one state at a time) is asked of the forced
 and self-excited pitch amplitudes within max(0.5 % of the reference, 0.002°): four times inside the 2 %
@@ -13,12 +13,14 @@ import re
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, contact, forces, waves
-from xr3model.analysis import wave_lines
-from xr3model.ensemble import WAVE_KEYS, limit_cycles, wave_runs
-from xr3model.nonlinear_waves import pitch_frequency
-from xr3model.simulate import free_oscillation, wave_run
-from xr3model.trim import trim
+from xr3model import CraftParams
+from xr3model.model import contact, forces
+from xr3model.sea import waves
+from xr3model.series import wave_lines
+from xr3model.timedomain.ensemble import WAVE_KEYS, limit_cycles, wave_runs
+from xr3model.nonlinear.regular_waves import pitch_frequency
+from xr3model.timedomain.simulate import free_oscillation, wave_run
+from xr3model.model.trim import trim
 
 REL, ABS_DEG = 5e-3, 2e-3
 

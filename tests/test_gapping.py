@@ -6,14 +6,15 @@ import control
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, forcing, linearize, trim
-from xr3model.analysis import harmonics
-from xr3model.contact import RegularWave, wave_terms
-from xr3model.gapping import (elements, first_harmonic, forced, gap_describing_function, limit_cycles,
-                              quadratic_damping_df, wave_forcing)
-from xr3model.linear import numerical_jacobian
-from xr3model.nonlinear_waves import exact_model, experiment
-from xr3model.simulate import forced_state, free_oscillation, wave_run
+from xr3model import CraftParams, linearize
+from xr3model.frequency import forcing
+from xr3model.model.trim import trim
+from xr3model.series import harmonics
+from xr3model.model.contact import RegularWave, wave_terms
+from xr3model.nonlinear.gapping import elements, first_harmonic, forced, gap_describing_function, limit_cycles, quadratic_damping_df, wave_forcing
+from xr3model.model.linear import numerical_jacobian
+from xr3model.nonlinear.regular_waves import exact_model, experiment
+from xr3model.timedomain.simulate import forced_state, free_oscillation, wave_run
 
 gap = lambda r: np.maximum(0.0, -r)
 
@@ -73,10 +74,10 @@ def test_self_consistent_bias_against_a_bracketed_root(kts, monkeypatch):
 
     from scipy.optimize import brentq
 
-    from xr3model.gapping import _self_consistent_bias
+    from xr3model.nonlinear.gapping import _self_consistent_bias
     el = elements(exact_model(CraftParams(speed_kts=kts)))
     assert el.static_gain > 0
-    import xr3model.gapping as gapping
+    import xr3model.nonlinear.gapping as gapping
     fallback = gapping.brentq
     for g0 in (el.static_gain, -0.5):
         e = dataclasses.replace(el, static_gain=g0)
@@ -117,7 +118,7 @@ def test_small_waves_reproduce_the_exact_linear_response():
 
 def test_seal_forcing_is_the_jacobian_of_the_contact_model(params, op):
     """forcing.seal_forcing against finite differences of the non-linear loads in the wave amplitude."""
-    from xr3model import forces
+    from xr3model.model import forces
     kx = 0.0                                                        # eta = A at both seals, at t = pi/(2 w)
     sea = lambda amp: RegularWave(amp, 1e-6, 180.0, "projected")
     x = op.state

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from xr3model import CraftParams, io
+from xr3model import CraftParams
+from xr3model.study import io
 
 
 def small():
@@ -44,11 +45,11 @@ def test_same_inputs_same_bytes(tmp_path):
 def test_cf_attributes_are_machine_readable_by_cf_xarray():
     """CF: a time axis, standard names where CF has one, units on every number and none on a label."""
     import cf_xarray  # noqa: F401  (registers the .cf accessor)
-    from xr3model import study
-    tv = study.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1})
+    from xr3model.study import registry
+    tv = registry.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1})
     assert tv.cf["time"].name == "time_s" and tv.cf.axes["T"] == ["time_s"]
     assert tv.cf["platform_pitch"].name == "theta_deg" and tv.cf["platform_pitch_rate"].name == "omega_deg_s"
-    cross = study.run("bode_cross", {"n_frequencies": 20})
+    cross = registry.run("bode_cross", {"n_frequencies": 20})
     assert cross.cf["platform_speed_wrt_sea_water"].name == "speed_kts"
     assert "units" not in cross.hull_wavenumber.attrs
     for ds in (tv, cross):

@@ -7,8 +7,12 @@ import numpy as np
 import pytest
 import scipy.stats
 
-from xr3model import CraftParams, habitability, irregular, seaway, spectra, study, trim, linearize
-from xr3model.chapters import irregular_seas, seas
+from xr3model import CraftParams, linearize
+from xr3model.frequency import habitability, irregular
+from xr3model.sea import seaway, spectra
+from xr3model.study import registry
+from xr3model.model.trim import trim
+from xr3model.study.chapters import irregular_seas, seas
 
 TP = 2 * np.pi / 2.2
 
@@ -188,4 +192,4 @@ def test_limiting_sea_interpolates_the_first_crossing():
 def test_chapter_defaults_are_the_trial_sea():
     s = seas.SeaSettings()
     assert s.hs_ft == 0.375 and 2 * np.pi / s.tp_s == pytest.approx(2.2, rel=1e-4)
-    assert study.craft_defaults("irregular_seas").speed_kts == 15.0
+    assert registry.craft_defaults("irregular_seas").speed_kts == 15.0

@@ -3,8 +3,11 @@
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, claims, forces, linearize, thesis, trim
-from xr3model.linear import numerical_jacobian
+from xr3model import CraftParams, linearize
+from xr3model.thesis import checks, statements
+from xr3model.model import forces
+from xr3model.model.trim import trim
+from xr3model.model.linear import numerical_jacobian
 
 Z, ZDOT, THETA, OMEGA, MB = range(5)
 
@@ -69,7 +72,7 @@ def test_mode_pattern_of_chapter_III_F(model):
 def test_pitch_frequency_against_the_table(model):
     # the table's 5.02 rad/s is not reproduced by any reading (claims: trim.omega_p_rad_s differs, calibrated); the
     # 20 kt resonance of Fig 19, 5.0 rad/s on the thesis's 51-point grid, is held to half a grid step
-    check = next(c for c in claims.CHECKS if c.key == "ahead.pitch_resonance_20kts")
+    check = next(c for c in checks.CHECKS if c.key == "ahead.pitch_resonance_20kts")
     ours = {m.name: m for m in model.modes()}["pitch"].omega_n_rad_s
     assert check.band().holds(ours), f"ours {ours:.3f} rad/s, thesis {check.claim.value}, {check.band().describe()}"
 
@@ -78,7 +81,7 @@ def test_pitch_frequency_against_the_table(model):
 def test_pitch_frequency_follows_the_linear_resonances_of_chapter_V(speed):
     # the thesis's 50 frequencies from 1 to 25 rad/s are 6.8 % apart, so its resonances are good to about 3.4 %;
     # with zeta ~ 0.01 the resonance of the response sits at omega_n: 5 % holds both
-    claim = thesis.LINEAR_PITCH_RESONANCE[speed]
+    claim = statements.LINEAR_PITCH_RESONANCE[speed]
     ours = {m.name: m for m in linearize(trim(CraftParams(speed_kts=speed))).modes()}["pitch"].omega_n_rad_s
     assert ours == pytest.approx(claim.value, rel=0.05), f"{speed} kts: ours {ours:.3f}, thesis {claim.value} ({claim.source})"
 

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, waves
+from xr3model import CraftParams
+from xr3model.sea import waves
 from xr3model.params import describe, field_names
 
 

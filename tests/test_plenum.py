@@ -3,12 +3,13 @@
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, thesis
-from xr3model.plenum import clearance, equilibrium_pressure, gauge_pressure, mass_flow, plenum_mass
+from xr3model import CraftParams
+from xr3model.thesis import statements
+from xr3model.model.plenum import clearance, equilibrium_pressure, gauge_pressure, mass_flow, plenum_mass
 
 
 def test_pbbar_matches_the_table(params):
-    claim = thesis.TRIM_TABLE_LINEAR["pbbar_lbf_ft2"]
+    claim = statements.TRIM_TABLE_LINEAR["pbbar_lbf_ft2"]
     assert equilibrium_pressure(params) == pytest.approx(claim.value, abs=0.01)
 
 

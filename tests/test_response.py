@@ -5,9 +5,12 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from xr3model import CraftParams, forcing, linearize, trim, waves
-from xr3model.analysis import local_extrema
-from xr3model.response import db, fig16_system, frequency_response, phase_deg
+from xr3model import CraftParams, linearize
+from xr3model.frequency import forcing
+from xr3model.model.trim import trim
+from xr3model.sea import waves
+from xr3model.series import local_extrema
+from xr3model.frequency.response import db, fig16_system, frequency_response, phase_deg
 
 
 @pytest.fixture(scope="module")
@@ -124,7 +127,7 @@ def test_phase_is_unwrapped_against_the_closed_form():
 
 
 def test_sparse_unwrap_is_numpy_unwrap_value_for_value():
-    from xr3model.response import _db, _phase_deg, _unwrap
+    from xr3model.frequency.response import _db, _phase_deg, _unwrap
     rng = np.random.default_rng(7)
     steps = rng.normal(0.0, 1.2, size=(3, 4, 2000))                 # many steps beyond pi, both signs
     steps[0, 0, 10] = np.pi                                          # the ambiguous boundary, exactly

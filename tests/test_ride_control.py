@@ -7,9 +7,13 @@ import pytest
 import control
 import scipy.linalg
 
-from xr3model import CraftParams, forces, linearize, ridecontrol as rc, study, trim
-from xr3model.chapters import ride_control
-from xr3model.linear import numerical_fin_column, numerical_jacobian
+from xr3model import CraftParams, linearize
+from xr3model.model import forces
+from xr3model.ridecontrol import lqg as rc
+from xr3model.study import registry
+from xr3model.model.trim import trim
+from xr3model.study.chapters import ride_control
+from xr3model.model.linear import numerical_fin_column, numerical_jacobian
 
 FIN = CraftParams(fin_area_ft2=5.0)
 
@@ -217,7 +221,7 @@ def test_discrete_design_tends_to_the_continuous_one():
 ])
 def test_bad_weights_are_refused_naming_the_parameter(name, value, words):
     with pytest.raises(ValueError, match=words) as err:
-        study.run("ride_control", {name: value})
+        registry.run("ride_control", {name: value})
     assert "\n" not in str(err.value)
 
 
@@ -241,7 +245,7 @@ def test_unstabilisable_design_is_refused():
         rc.design(CraftParams(speed_kts=20.0))
     assert "unstable" in str(err.value) and "\n" not in str(err.value)
     with pytest.raises(ValueError, match="fin_area_ft2=0.0.*not stabilisable"):
-        study.run("ride_control", {"fin_area_ft2": 0.0})
+        registry.run("ride_control", {"fin_area_ft2": 0.0})
 
 
 # --- the chapter ------------------------------------------------------------------------------------------------

@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 from scipy import signal, stats
 
-from xr3model import CraftParams, seaway, trial
-from xr3model.chapters import sea_trial
+from xr3model import CraftParams
+from xr3model.sea import seaway
+from xr3model.frequency import trial
+from xr3model.study.chapters import sea_trial
 
 
 def test_raw_spectrum_integrates_to_the_variance():
@@ -74,7 +76,7 @@ def test_true_h1_is_the_transfer_function_where_the_map_is_one_to_one():
     spec = np.ones_like(wi)
     w = np.array([3.0, 5.0])
     ht, _ = trial.true_h1(p, wi, h, spec, 15.0, 180.0, w)
-    from xr3model import waves
+    from xr3model.sea import waves
     wi_of = waves.incident_frequencies(p, w, 15.0, 180.0)[..., 0]
     assert np.allclose(ht, (1 + 1j) * wi_of, rtol=1e-5)
     # following seas above omega_e,max: one overrun branch, seen conjugated
@@ -89,7 +91,7 @@ def test_motion_records_are_the_transfer_function():
     sea = seaway.IrregularSea(np.array([2.2]), np.array([0.1]), np.array([0.3]), 180.0)
     t = np.linspace(0, 10, 501)
     rec = trial.motion_records(p, sea, "relative", t)
-    from xr3model import irregular
+    from xr3model.frequency import irregular
     tf = irregular.transfer_functions(p, [2.2], 15.0, 180.0, wave_forcings=("relative",)).isel(forcing=0)
     h, we = complex(tf.tf_pitch.values.ravel()[0]), float(tf.omega_e.values.ravel()[0])
     expected = np.degrees(0.1 * np.abs(h)) * np.sin(we * t + 0.3 + np.angle(h))
@@ -109,9 +111,10 @@ def test_settings_checks():
 def test_same_seed_same_dataset():
     """Bit-identical on re-run with the same seed (the golden parameters); another seed, another sea."""
     import xarray as xr
-    from xr3model import runner, study
+    from xr3model.pipeline import runner
+    from xr3model.study import registry
     params = runner.golden_parameters()["sea_trial"]
-    a, b = study.run("sea_trial", params), study.run("sea_trial", params)
+    a, b = registry.run("sea_trial", params), registry.run("sea_trial", params)
     xr.testing.assert_identical(a, b)
-    c = study.run("sea_trial", {**params, "seed": 7})
+    c = registry.run("sea_trial", {**params, "seed": 7})
     assert not np.array_equal(a.raw_pitch.values, c.raw_pitch.values)

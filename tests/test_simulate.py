@@ -4,9 +4,11 @@ import control
 import numpy as np
 import pytest
 
-from xr3model import forces, thesis, trim
-from xr3model.linear import numerical_jacobian
-from xr3model.simulate import SERIES, relative_error_pct, step_dataset, weight_step
+from xr3model.model import forces
+from xr3model.thesis import statements
+from xr3model.model.trim import trim
+from xr3model.model.linear import numerical_jacobian
+from xr3model.timedomain.simulate import SERIES, relative_error_pct, step_dataset, weight_step
 
 
 @pytest.fixture(scope="module")
@@ -64,19 +66,19 @@ def test_static_gain_against_a_retrim(params, op, run):
 
 
 def test_loads_and_motions_series_are_whole_and_smooth():
-    t, draft, pitch = thesis.loads_and_motions_step()
+    t, draft, pitch = statements.loads_and_motions_step()
     assert len(t) == 61 and np.allclose(np.diff(t), 0.05)
     assert np.isnan(draft).sum() == 2 and np.isnan(pitch).sum() == 1        # left empty, not invented
-    assert draft[0] == thesis.TRIM_TABLE_LOADS_AND_MOTIONS["draft_in"].value
-    assert pitch[0] == thesis.TRIM_TABLE_LOADS_AND_MOTIONS["theta_deg"].value
+    assert draft[0] == statements.TRIM_TABLE_LOADS_AND_MOTIONS["draft_in"].value
+    assert pitch[0] == statements.TRIM_TABLE_LOADS_AND_MOTIONS["theta_deg"].value
     ok = np.isfinite(draft)
     assert np.all(np.diff(draft[ok]) < 0)                                  # the craft rises throughout
     assert np.nanmax(np.abs(np.diff(pitch, 2))) < 2e-3                      # no digit left misread
-    assert len(thesis.loads_and_motions_repairs()) >= 30
+    assert len(statements.loads_and_motions_repairs()) >= 30
 
 
 def test_draft_change_against_loads_and_motions(run):
-    _, draft, _ = thesis.loads_and_motions_step()
+    _, draft, _ = statements.loads_and_motions_step()
     lm_drop = draft[0] - draft[-1]
     for series in (run.linear, run.nonlinear):
         assert series["draft_in"][0] - series["draft_in"][-1] == pytest.approx(lm_drop, rel=0.15)
@@ -88,7 +90,7 @@ def test_dataset_errors_are_the_thesis_definition(run, op):
     (thesis.loads_and_motions_step), matched by time rather than through the dataset's merge, so a shift
     of the series by a sample or a swapped model fails."""
     ds = step_dataset(run)
-    t_lm, draft_lm, theta_lm = thesis.loads_and_motions_step()
+    t_lm, draft_lm, theta_lm = statements.loads_and_motions_step()
     for model, series in (("linear", run.linear), ("nonlinear", run.nonlinear)):
         for short, name, lm in (("draft", "draft_in", draft_lm), ("theta", "theta_deg", theta_lm)):
             ours = series[name][np.searchsorted(run.time_s, t_lm - 1e-9)]
@@ -100,7 +102,7 @@ def test_dataset_errors_are_the_thesis_definition(run, op):
     assert np.allclose(ds.err_nl_theta_pct.values, 100 * (lin - non) / ((lin + non) / 2), rtol=1e-12, atol=1e-12)
     # at t = 0 both programs sit at their own trim: the error is the TABLE OF OPERATING PARAMETERS' Loads and
     # Motions draft (8.55 in) against ours, -0.76 %: "parts per thousand" for draft, as ch. IV.C says
-    lm0 = thesis.TRIM_TABLE_LOADS_AND_MOTIONS["draft_in"].value
+    lm0 = statements.TRIM_TABLE_LOADS_AND_MOTIONS["draft_in"].value
     e0 = float(ds.err_lm_draft_pct.sel(model="linear").isel(time_s=0))
     assert e0 == pytest.approx(100 * (op.draft_in - lm0) / ((op.draft_in + lm0) / 2), rel=1e-12)
     assert 0.1 < abs(e0) < 1.0

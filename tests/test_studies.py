@@ -8,8 +8,10 @@ import nbformat
 import papermill
 import pytest
 
-from xr3model import claims, io, runner, study, thesis
-from xr3model.trim import TrimError
+from xr3model.thesis import checks, statements
+from xr3model.study import io, registry
+from xr3model.pipeline import runner
+from xr3model.model.trim import TrimError
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -74,7 +76,7 @@ def test_golden_comparison_holds_each_value_to_its_variables_scale():
 
 
 def test_reproduced_claims_stay_reproduced(executed):
-    table = claims.evaluate(executed[0] / "results")
+    table = checks.evaluate(executed[0] / "results")
     expected = (runner.GOLDEN / "claims_reproduced.txt").read_text().split()
     assert len(expected) > 40
     lost = [k for k in expected if table.status.get(k) != "reproduced"]
@@ -86,7 +88,7 @@ def test_reproduced_claims_stay_reproduced(executed):
 def test_thesis_numbers_in_the_datasets(executed):
     ds = executed[1]
     ours = float(ds["trim_table"].table_pbbar_lbf_ft2.sel(source="ours_root"))
-    assert ours == pytest.approx(thesis.TRIM_TABLE_LINEAR["pbbar_lbf_ft2"].value, abs=0.01)
+    assert ours == pytest.approx(statements.TRIM_TABLE_LINEAR["pbbar_lbf_ft2"].value, abs=0.01)
     assert float(ds["time_validation"].lm_draft_in.isel(time_s=0)) == 8.55
     assert ds["bode_ahead"].heave.dtype == complex
     assert set(ds["bode_following"].encounter_branch.values.ravel()) == {0, 1, 2}
@@ -116,7 +118,7 @@ BAD_VALUES = [("weight_lbf", -5, "weight_lbf=-5 is out of range"),
 def test_bad_value_fails_naming_it(name, value, words):
     """What the notebook's one call computes (``study.run``) refuses each bad value in one line."""
     with pytest.raises((ValueError, TrimError), match=words):
-        study.run("trim_table", {name: value})
+        registry.run("trim_table", {name: value})
 
 
 def test_a_bad_value_fails_the_notebook_and_leaves_no_results(tmp_path):

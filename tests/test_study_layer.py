@@ -11,7 +11,8 @@ from pathlib import Path
 import papermill
 import pytest
 
-from xr3model import io, runner, study
+from xr3model.study import io, registry
+from xr3model.pipeline import runner
 from xr3model.params import field_names
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -67,40 +68,40 @@ def test_cycle_finder_finds_a_cycle_hidden_in_a_function(tmp_path):
 
 def test_no_import_cycle_inside_the_package():
     graph = import_graph(ROOT / "xr3model")
-    assert "xr3model.forcing" in graph["xr3model.linear"] or "xr3model.forcing" in graph["xr3model.response"]
+    assert "xr3model.frequency.forcing" in graph["xr3model.model.linear"] or "xr3model.frequency.forcing" in graph["xr3model.frequency.response"]
     assert not cycles(graph), cycles(graph)
 
 
 def test_lower_layers_do_not_reach_up():
     graph = import_graph(ROOT / "xr3model")
-    assert "xr3model.gapping" not in graph["xr3model.simulate"]           # ch. IV does not need ch. V.E
-    assert not graph["xr3model.waves"] & {"xr3model.forces", "xr3model.forcing", "xr3model.contact"}
+    assert "xr3model.nonlinear.gapping" not in graph["xr3model.timedomain.simulate"]           # ch. IV does not need ch. V.E
+    assert not graph["xr3model.sea.waves"] & {"xr3model.model.forces", "xr3model.frequency.forcing", "xr3model.model.contact"}
 
 
 def test_every_parameters_cell_is_what_the_package_generates():
-    assert study.sync_parameters(ROOT / "studies", write=False) == []
+    assert registry.sync_parameters(ROOT / "studies", write=False) == []
 
 
-@pytest.mark.parametrize("name", study.ORDER)
+@pytest.mark.parametrize("name", registry.ORDER)
 def test_papermill_documents_every_parameter_with_type_and_unit(name):
     found = papermill.inspect_notebook(str(ROOT / "studies" / f"{name}.ipynb"))
-    assert list(found) == study.parameter_names(name)
+    assert list(found) == registry.parameter_names(name)
     for pname, info in found.items():
         assert info["inferred_type_name"] in ("float", "int", "str", "list"), (pname, info)
         assert pname == "results_dir" or info["help"].startswith("["), (pname, info["help"])
 
 
 def test_a_changed_default_reaches_the_generated_cell(monkeypatch):
-    from xr3model.chapters import bode_ahead
-    cell = study.parameters_cell("bode_ahead")
+    from xr3model.study.chapters import bode_ahead
+    cell = registry.parameters_cell("bode_ahead")
     assert "n_frequencies: int = 1000  #" in cell and "speed_kts: float = 20.0  # [kt]" in cell
     monkeypatch.setattr(bode_ahead, "CRAFT", {"speed_kts": 25.0}, raising=False)
-    assert "speed_kts: float = 25.0  # [kt]" in study.parameters_cell("bode_ahead")
+    assert "speed_kts: float = 25.0  # [kt]" in registry.parameters_cell("bode_ahead")
 
 
 def test_pitch_spectra_runs_at_the_trial_speed():
-    assert study.craft_defaults("pitch_spectra").speed_kts == 15.0       # ch. VI: 15 kts
-    assert "speed_kts: float = 15.0" in study.parameters_cell("pitch_spectra")
+    assert registry.craft_defaults("pitch_spectra").speed_kts == 15.0       # ch. VI: 15 kts
+    assert "speed_kts: float = 15.0" in registry.parameters_cell("pitch_spectra")
 
 
 @pytest.mark.parametrize("name, values, words", [
@@ -117,13 +118,13 @@ def test_pitch_spectra_runs_at_the_trial_speed():
 ])
 def test_bad_settings_are_refused_naming_the_parameter(name, values, words):
     with pytest.raises(ValueError) as err:
-        study.resolve(name, values)
+        registry.resolve(name, values)
     assert words in str(err.value)
     assert "\n" not in str(err.value)
 
 
 def test_a_single_value_stands_for_a_list_of_one():
-    _, settings, _ = study.resolve("bode_ahead", {"speeds_kts": 20})
+    _, settings, _ = registry.resolve("bode_ahead", {"speeds_kts": 20})
     assert settings.speeds_kts == [20.0]
 
 
@@ -137,7 +138,7 @@ def test_the_command_attribute_reruns_verbatim_to_the_same_bytes(tmp_path):
     """A list-valued parameter included: the dataset written by the notebook's one call, made here in this
     process, names a command; run as written, by a shell, through papermill, it rewrites the identical file."""
     first = tmp_path / "first"
-    study.from_notebook("trim_table", {"speed_max_kts": 20.0, "speed_step_kts": 10.0,
+    registry.from_notebook("trim_table", {"speed_max_kts": 20.0, "speed_step_kts": 10.0,
                                        "sweep_weights_lbf": [6000.0, 6500.0], "results_dir": str(first)})
     command = io.open_dataset(first / "trim_table.nc").attrs["command"]
     assert "-p sweep_weights_lbf '[6000.0, 6500.0]'" in command
@@ -150,7 +151,7 @@ def test_the_command_attribute_reruns_verbatim_to_the_same_bytes(tmp_path):
 
 
 def test_craft_parameters_come_back_from_a_dataset(tmp_path):
-    ds = study.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1, "weight_lbf": 6400.0, "n_fans": 6})
+    ds = registry.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1, "weight_lbf": 6400.0, "n_fans": 6})
     path = io.write_netcdf(ds, tmp_path / "tv.nc")
     p = io.craft_params(io.open_dataset(path))
     assert p.weight_lbf == 6400.0 and p.n_fans == 6 and isinstance(p.n_fans, int)
@@ -158,7 +159,7 @@ def test_craft_parameters_come_back_from_a_dataset(tmp_path):
 
 
 def test_the_gathering_pages_need_no_craft():
-    assert study.parameter_names("claims") == ["results_dir"]
+    assert registry.parameter_names("claims") == ["results_dir"]
 
 
 # --- nothing half-written, nothing silently ignored (issue 14, items 3 and 7) ----------------------------
@@ -224,7 +225,7 @@ def test_a_killed_run_leaves_no_half_executed_chapter(tmp_path):
     import signal
     import time
     chapters = tmp_path / "chapters"
-    code = ("from pathlib import Path; from xr3model import runner; "
+    code = ("from pathlib import Path; from xr3model.pipeline import runner; "
             f"runner.run('time_validation', {{'t_end_s': 60.0, 'dt_s': 0.05}}, output=Path({str(chapters / 'tv.ipynb')!r}), "
             f"results_dir=Path({str(tmp_path / 'results')!r}))")
     proc = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
@@ -258,7 +259,7 @@ def test_an_unwritable_results_folder_is_one_line_before_running(tmp_path):
 
 def test_the_claims_page_without_inputs_says_what_to_do(tmp_path):
     with pytest.raises(FileNotFoundError, match="run the studies first"):
-        study.run("claims", {"results_dir": str(tmp_path)})
+        registry.run("claims", {"results_dir": str(tmp_path)})
 
 
 _MAIN_JOB = """

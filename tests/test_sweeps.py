@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from xr3model import cli, io, runner, sweeps
+from xr3model.pipeline import cli, runner, sweeps
+from xr3model.study import io
 
 
 def test_parse_values():
@@ -66,8 +67,8 @@ def test_sweep_on_a_dask_cluster(tmp_path):
 
 
 def _describing_function_in(queue):
-    from xr3model import study
-    ds = study.run("describing_function", dict(speeds_kts=[20.0], amplitudes_ft=[0.2], omega_factors=[1.0],
+    from xr3model.study import registry
+    ds = registry.run("describing_function", dict(speeds_kts=[20.0], amplitudes_ft=[0.2], omega_factors=[1.0],
                                                analysis_periods=2, max_periods=50, curve_points=2, lc_window_s=1.0,
                                                lc_max_s=2.0, workers=1))
     queue.put(int(ds.sim_converged.sum()))
@@ -86,7 +87,7 @@ def test_one_worker_runs_the_describing_function_chapter_in_a_daemonic_process()
 
 
 def test_cli_sweep(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "xr3model.cli", "sweep", "trim_table", "-p", "weight_lbf", "6000,7000",
+    out = subprocess.run([sys.executable, "-m", "xr3model.pipeline.cli", "sweep", "trim_table", "-p", "weight_lbf", "6000,7000",
                           "-p", "speed_step_kts", "10.0", "-p", "sweep_weights_lbf", "[6500.0]", "--out", str(tmp_path),
                           "--workers", "1"], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr

@@ -5,8 +5,11 @@ import importlib
 import numpy as np
 import pytest
 
-from xr3model import CraftParams, TrimError, claims, forces, plenum, thesis, trim
-from xr3model.trim import residuals
+from xr3model import CraftParams, TrimError
+from xr3model.thesis import checks, statements
+from xr3model.model import forces, plenum
+from xr3model.model.trim import trim
+from xr3model.model.trim import residuals
 
 
 def test_root_is_an_equilibrium_of_the_nonlinear_model(params, op):
@@ -22,8 +25,8 @@ def test_root_is_an_equilibrium_of_the_nonlinear_model(params, op):
 @pytest.mark.parametrize("key", ["pbbar_lbf_ft2", "draft_in", "theta_deg"])
 def test_trim_against_the_table(params, key):
     # the table was printed by the time-domain listing's own iteration at its card V=33. ft/s (claims page)
-    op = trim(params.replace(speed_kts=claims.LISTING_SPEED_KTS), method="thesis")
-    claim, tol = thesis.TRIM_TABLE_LINEAR[key], claims.TRIM_TOLERANCE[key]
+    op = trim(params.replace(speed_kts=checks.LISTING_SPEED_KTS), method="thesis")
+    claim, tol = statements.TRIM_TABLE_LINEAR[key], checks.TRIM_TOLERANCE[key]
     ours = {"pbbar_lbf_ft2": op.pbbar_lbf_ft2, "draft_in": op.draft_in, "theta_deg": op.theta_deg}[key]
     assert tol.holds(ours, claim.value), f"{key}: ours {ours:.4f}, thesis {claim.value} ({claim.source}), {tol.describe()}"
 
@@ -34,7 +37,7 @@ def test_thesis_iteration_stops_where_the_thesis_says(params, op):
     assert 1.0 < abs(it.residual_force_lbf) < 30.0 and 1.0 < abs(it.residual_moment_ft_lbf) < 30.0
     # the residual is where the loop stalls, not a slow approach: its partials are taken at the perturbed
     # point, so it settles off the root, and the thesis's two hundred passes leave what the listing's 250 do
-    x200, _ = importlib.import_module("xr3model.trim")._solve_thesis(params, op.pbbar_lbf_ft2, iterations=200)
+    x200, _ = importlib.import_module("xr3model.model.trim")._solve_thesis(params, op.pbbar_lbf_ft2, iterations=200)
     assert residuals(params, op.pbbar_lbf_ft2, *x200) == pytest.approx(
         [it.residual_force_lbf, it.residual_moment_ft_lbf], rel=1e-6)
     # and it sits close to, but not on, the true root
@@ -87,7 +90,7 @@ def test_a_weight_the_cushion_cannot_lift_says_so():
 
 
 def test_non_convergence_raises_with_residuals(monkeypatch, params):
-    monkeypatch.setattr(importlib.import_module("xr3model.trim"), "_solve_root", lambda p, pb: (np.array([0.7, 0.02]), 1))
+    monkeypatch.setattr(importlib.import_module("xr3model.model.trim"), "_solve_root", lambda p, pb: (np.array([0.7, 0.02]), 1))
     with pytest.raises(TrimError, match="did not converge") as err:
         trim(params)
     assert abs(err.value.residual_force_lbf) > 1e-6

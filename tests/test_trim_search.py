@@ -13,10 +13,12 @@ import numpy as np
 import pytest
 from scipy import optimize
 
-from xr3model import CraftParams, TrimError, cli, linearize, trim
+from xr3model import CraftParams, TrimError, linearize
+from xr3model.pipeline import cli
+from xr3model.model.trim import trim
 from xr3model.params import FPS_PER_KNOT, describe, field_names
 
-T = importlib.import_module("xr3model.trim")
+T = importlib.import_module("xr3model.model.trim")
 THETA_LIMIT = 0.5                        # rad: the search's stated pitch limit
 
 

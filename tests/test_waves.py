@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from xr3model import forcing, waves
+from xr3model.frequency import forcing
+from xr3model.sea import waves
 
 
 def test_deep_water_relations(params):

@@ -10,7 +10,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-ROOT = Path(os.environ.get("XR3_ROOT", Path(__file__).resolve().parents[1]))
+#: The installed package's own folder and the checkout it sits in (its source, its lock, its git history).
+PACKAGE_DIR = Path(__file__).resolve().parent
+SOURCE_ROOT = PACKAGE_DIR.parent
+LOCK = SOURCE_ROOT / "environment-lock.txt"
+ROOT = Path(os.environ.get("XR3_ROOT", SOURCE_ROOT))
 STUDIES = ROOT / "studies"
 BOOK = ROOT / "book"
 CHAPTERS = Path(os.environ.get("XR3_CHAPTERS", BOOK / "chapters"))

@@ -1,1 +1,0 @@
-"""The chapters of the book, one module per study (see ``xr3model.study``)."""

@@ -1,0 +1,1 @@
+"""Running the book: the notebook runner, sweeps, worker pools and the xr3 command line."""

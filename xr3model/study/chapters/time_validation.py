@@ -1,0 +1,96 @@
+"""Time-domain validation (ch. IV.B–C, Figs 5–14): the 100 lb step weight reduction, linear against
+non-linear against the Loads and Motions series of the first listing.
+
+Two runs: the craft's own (``speed_kts``, 20 kts = 33.6 ft/s, from the trim ``trim_method``), and the
+listing's (``listing_*`` variables): its card ``V=33.`` ft/s (``listing_speed_kts``) from the listing's
+own 250-pass iteration, whose residuals start the linear model's accelerations, as the thesis ran it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from xr3model.model.eigen import MODES
+from xr3model.params import FPS_PER_KNOT, CraftParams
+from xr3model.study.settings import StudySettings, setting
+from xr3model.timedomain.simulate import step_dataset, weight_step
+from xr3model.study.registry import finish
+
+
+@dataclass(frozen=True)
+class Settings(StudySettings):
+    wstep_lbf: float = setting(100.0, "lbf", "step weight reduction at time zero (listing WSTEP 100.)",
+                               lo=-20000.0, hi=20000.0)
+    t_end_s: float = setting(3.0, "s", "run length (listing FINTIM 3.0)", lo=0.0, hi=600.0, lo_open=True)
+    dt_s: float = setting(0.05, "s", "output interval (listing OUTDEL .05, the Loads and Motions grid)",
+                          lo=0.0, hi=600.0, lo_open=True)
+    trim_method: str = setting("root", "", "the trim the run starts from: the true equilibrium, or the "
+                               "thesis's 250-pass iteration with its residuals", choices=("root", "thesis"))
+
+    listing_speed_kts: float = setting(33.0 / FPS_PER_KNOT, "kt", "speed of the listing_* run (the listing's card "
+                                       "V 33. ft/s, 19.64 kts)", lo=0.0, hi=60.0)
+    listing_trim_method: str = setting("thesis", "", "the trim of the listing_* run (the listing's own iteration)",
+                                       choices=("root", "thesis"))
+
+    def check(self):
+        if self.dt_s > self.t_end_s:
+            raise ValueError(f"dt_s={self.dt_s!r} must not exceed t_end_s={self.t_end_s!r}")
+
+
+def _trimmed_run(p: CraftParams, s: Settings, trim_method: str) -> xr.Dataset:
+    r = weight_step(p, wstep_lbf=s.wstep_lbf, t_end_s=s.t_end_s, dt_s=s.dt_s, trim_method=trim_method)
+    modes = {m.name: m.eigenvalue for m in r.model.modes()}
+    lam = np.array([modes.get(n, np.nan) for n in MODES], dtype=complex)
+    ds = step_dataset(r).assign(
+        trim_draft_in=r.op.draft_in, trim_theta_deg=r.op.theta_deg, trim_residual_force_lbf=r.op.residual_force_lbf,
+        trim_residual_moment_ft_lbf=r.op.residual_moment_ft_lbf,
+        mode_eigenvalue_real=("mode", lam.real), mode_eigenvalue_imag=("mode", lam.imag)).assign_coords(mode=list(MODES))
+    return ds
+
+
+def listing_run(p: CraftParams, s: Settings) -> xr.Dataset:
+    """The run as the listing made it: at ``s.listing_speed_kts`` from ``s.listing_trim_method``, every
+    variable prefixed ``listing_`` (the Loads and Motions series are the same)."""
+    ds = _trimmed_run(p.replace(speed_kts=float(s.listing_speed_kts)), s, s.listing_trim_method)
+    ds = ds.rename({v: f"listing_{v}" for v in ds.data_vars})
+    return ds.assign(listing_speed_ft_s=FPS_PER_KNOT * float(s.listing_speed_kts))
+
+
+def listing_view(ds: xr.Dataset) -> xr.Dataset:
+    """The listing's run of a time-validation dataset under the names of the craft's own run (so
+    :func:`end_of_run` and the figures take it as they take the other)."""
+    names = [v for v in ds.data_vars if v.startswith("listing_") and v != "listing_speed_ft_s"]
+    return ds[names].rename({v: v[len("listing_"):] for v in names})
+
+
+def run(p: CraftParams, s: Settings) -> xr.Dataset:
+    ds = xr.merge([_trimmed_run(p, s, s.trim_method), listing_run(p, s)])
+    return finish(ds, "time_validation", p, s)
+
+
+#: The five quantities of Figs 5–14: (variable, error suffix, label, thesis figures).
+ROWS = (("pbbar_lbf_ft2", "pbbar", "P̄b [lbf/ft²]", "Figs 5, 6"),
+        ("z2dot_ft_s2", "z2dot", "C.G. acceleration, down [ft/s²]", "Figs 7, 8"),
+        ("draft_in", "draft", "draft [in]", "Figs 9, 10"),
+        ("omega_deg_s", "omega", "pitch rate [deg/s]", "Figs 11, 12"),
+        ("theta_deg", "theta", "pitch angle [deg]", "Figs 13, 14"))
+
+
+def end_of_run(ds: xr.Dataset) -> pd.DataFrame:
+    """Each quantity at the end of the run, linear against non-linear, and against Loads and Motions at
+    its last printed time (the thesis sizes these errors in ch. IV.C)."""
+    rows = []
+    for var, short, label, _ in ROWS:
+        row = {"quantity": label, "linear": float(ds[var].sel(model="linear").isel(time_s=-1)),
+               "non-linear": float(ds[var].sel(model="nonlinear").isel(time_s=-1)),
+               "linear vs non-linear [%]": float(ds[f"err_nl_{short}_pct"].isel(time_s=-1))}
+        if f"err_lm_{short}_pct" in ds and short != "omega":
+            last = ds[f"lm_{var}"].dropna("time_s").time_s[-1]
+            row.update({"Loads and Motions at [s]": float(last), "Loads and Motions": float(ds[f"lm_{var}"].sel(time_s=last)),
+                        "linear vs L&M [%]": float(ds[f"err_lm_{short}_pct"].sel(model="linear", time_s=last)),
+                        "non-linear vs L&M [%]": float(ds[f"err_lm_{short}_pct"].sel(model="nonlinear", time_s=last))})
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("quantity")
