@@ -235,3 +235,22 @@ def test_dominant_frequency_of_a_tone_between_bins(fraction):
     y = np.sin(w0 * t) + 0.4 * np.sin(2.7 * w0 * t + 1.0)
     assert abs(dominant_frequency(t, y) - w0) < 0.01 * bin_
     assert abs(dominant_frequency(t, 0.4 * np.sin(w0 * t) + np.sin(2.7 * w0 * t + 1.0)) - 2.7 * w0) < 0.01 * bin_
+
+
+# --- the variants the thesis checks use ---------------------------------------------------------------------
+def test_crossing_frequency_about_a_drift_uses_full_periods():
+    """A drift of -0.02 t under a decaying 5.3 rad/s oscillation: the full periods between same-direction
+    crossings of the detrended series give 5.3 to the 0.05 s sampling of a 3 s record (2 %)."""
+    t = np.arange(0, 3.0001, 0.05)
+    y = -0.02 * t + 0.05 * np.exp(-0.3 * t) * np.sin(5.3 * t)
+    assert crossing_frequency(t, y, about_drift=True) == pytest.approx(5.3, rel=0.02)
+
+
+def test_parabola_vertex_value_and_negative_frequencies_by_magnitude():
+    from xr3model.series import parabola_vertex
+    x0 = 3.3
+    y = 3.0 - (np.log(THESIS_GRID) - np.log(x0)) ** 2
+    i = int(np.argmax(y))
+    assert parabola_vertex(THESIS_GRID, y, i) == pytest.approx((x0, 3.0), rel=1e-9)
+    assert peak_frequency(-THESIS_GRID, y) == pytest.approx(-x0, rel=1e-9)             # ω_e < 0: by |ω_e|
+    assert slope_per_octave(-THESIS_GRID, -10 * np.log10(THESIS_GRID), 2.0, 16.0) == pytest.approx(-10 * np.log10(2), rel=1e-9)

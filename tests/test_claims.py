@@ -5,11 +5,12 @@ closed-form curves, and the stored sensitivity table.
 The golden datasets (``tests/golden/<study>.nc``) were made at the reduced parameters of
 ``tests/golden/params.json``.  ``tests/golden/claims_status.csv`` holds every claim's kind and status there;
 a claim whose status changes fails here until the verdicts are regenerated on purpose with
-``.venv/bin/xr3 claims golden`` (which also rewrites ``claims_reproduced.txt``).
+``golden.write_verdicts()`` of ``tests/golden.py`` (which also rewrites ``claims_reproduced.txt``).
 """
 
 import math
 import re
+from importlib import resources
 from functools import lru_cache
 from pathlib import Path
 
@@ -18,10 +19,13 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from xr3model.thesis import checks, statements
-from xr3model.study import io
+import golden as golden_data
+from xr3model import series
+from xr3model.thesis import checks, grids, readings, reductions, statements, tolerance
+from xr3model.study import claims_table, io
 from xr3model import params
 from xr3model.study.chapters import trim_table
+
 
 GOLDEN = Path(__file__).resolve().parent / "golden"
 BOOK = Path(__file__).resolve().parent.parent / "book"
@@ -39,7 +43,7 @@ def _table(study):
 def test_every_claim_has_a_golden_verdict_and_no_verdict_is_stale():
     assert len(KEYS) == len(set(KEYS))
     assert set(VERDICTS.index) == set(KEYS), ("claims without a verdict or verdicts without a claim: regenerate with "
-                                               f"`xr3 claims golden`: {sorted(set(VERDICTS.index) ^ set(KEYS))}")
+                                               f"`golden.write_verdicts()`: {sorted(set(VERDICTS.index) ^ set(KEYS))}")
     assert REPRODUCED == set(VERDICTS.index[VERDICTS.status == "reproduced"])
     assert set(VERDICTS.status) <= set(checks.STATUSES)
     assert len(KEYS) > 120          # every checkable statement, the "beside" and "not reproducible" ones too
@@ -52,7 +56,7 @@ def test_claim_on_the_golden_dataset(check):
     expected = VERDICTS.loc[check.key]
     assert (row.status, row.kind) == (expected.status, expected.kind), (
         f"{check.key}: now {row.status} ({row.kind}), golden {expected.status} ({expected.kind}); ours {row.ours:.5g}, "
-        f"{row.tolerance}; {row.why}.  If the change is meant, regenerate: .venv/bin/xr3 claims golden")
+        f"{row.tolerance}; {row.why}.  If the change is meant, regenerate: golden.write_verdicts()")
     band = check.band()
     numeric = band is not None and np.isfinite(row.ours) and not check.criterion and check.claim.resolution != "words"
     if row.status == "reproduced" and numeric:
@@ -71,8 +75,10 @@ def test_the_table_has_the_columns_the_book_renders():
     assert set(t.kind) <= {"independent", "calibrated", "consistency", "other model"}
 
 
-def test_headline_counts_independent_claims_apart():
-    t = checks.evaluate(GOLDEN)
+def test_headline_counts_independent_claims_apart(tmp_path):
+    t = claims_table.evaluate(GOLDEN)
+    written = golden_data.write_verdicts(t, tmp_path)            # the verdicts as regenerated: today's stored ones
+    assert [p.read_text() for p in written] == [(GOLDEN / p.name).read_text() for p in written]
     c = checks.counts(t)
     ind = c["independent"]
     n, m = ind["reproduced"], ind["reproduced"] + ind["differs"]
@@ -85,76 +91,76 @@ def test_headline_counts_independent_claims_apart():
 def test_the_thesis_grid_has_51_points_and_its_quoted_frequencies_are_grid_points():
     """25^(k/50): the ch. V frequencies the thesis prints are its grid points, truncated to the printed digits
     (3.3979 -> 3.39); with 50 points (49 steps) none of them would be."""
-    g = checks.GRID_V.points()
+    g = grids.GRID_V.points()
     assert len(g) == 51 and g[0] == 1.0 and g[-1] == pytest.approx(25.0)
     for printed in ("3.39", "4.68", "5.0", "6.46", "8.36", "11.54", "14"):
-        lo, hi = checks.digits_interval(float(printed), printed)
+        lo, hi = tolerance.digits_interval(float(printed), printed)
         assert np.any((g >= lo) & (g <= hi)), printed
     fifty = 25.0 ** (np.arange(50) / 49)
-    assert sum(np.any((fifty >= float(p)) & (fifty < float(p) + checks.digit_unit(p)))
+    assert sum(np.any((fifty >= float(p)) & (fifty < float(p) + tolerance.digit_unit(p)))
                for p in ("3.39", "4.68", "6.46", "8.36", "11.54")) <= 1
     for printed in ("4.26", "3.9"):                                    # ch. VI: 0.1 to 7.85
-        lo, hi = checks.digits_interval(float(printed), printed)
-        assert np.any((checks.GRID_VI.points() >= lo) & (checks.GRID_VI.points() <= hi)), printed
-    wi = checks.GRID_VI_FOLLOWING.points()
-    assert np.any(np.abs(checks.encounter(wi, 15.0, 0.0) + 4.11) < 0.005)   # -4.11 is (V-8) of a grid point
-    assert checks.GRID_V.half_step == pytest.approx(math.log(25) / 100)
+        lo, hi = tolerance.digits_interval(float(printed), printed)
+        assert np.any((grids.GRID_VI.points() >= lo) & (grids.GRID_VI.points() <= hi)), printed
+    wi = grids.GRID_VI_FOLLOWING.points()
+    assert np.any(np.abs(grids.encounter(wi, 15.0, 0.0) + 4.11) < 0.005)   # -4.11 is (V-8) of a grid point
+    assert grids.GRID_V.half_step == pytest.approx(math.log(25) / 100)
 
 
 @pytest.mark.parametrize("printed, lo, hi", [("8.497", 8.4965, 8.498), ("14", 13.5, 15.0), ("-.5", -0.6, -0.45),
                                              ("1.21", 1.205, 1.22), ("1/4", 0.25, 0.25), ("-40", -41.0, -39.5)])
 def test_printed_digits_round_or_truncate(printed, lo, hi):
     claim = statements._n(printed, "1", "synthetic", "")
-    band = checks.band_digits(claim)
+    band = tolerance.band_digits(claim)
     assert (band.lo, band.hi) == pytest.approx((lo, hi))
     assert band.holds(lo) and band.holds(hi)
     assert not band.holds(np.nextafter(lo, -np.inf)) and not band.holds(np.nextafter(hi, np.inf))
 
 
 def test_a_grid_band_is_the_grid_point_half_a_step_either_side():
-    axis = checks.Axis(checks.GRID_V, "omega_e", 20.0)
-    h = checks.GRID_V.half_step
-    band = checks.band_grid(statements._n("5.0", "rad s-1", "s", "", "grid_v"), axis=axis)
+    axis = grids.Axis(grids.GRID_V, "omega_e", 20.0)
+    h = grids.GRID_V.half_step
+    band = tolerance.band_grid(statements._n("5.0", "rad s-1", "s", "", "grid_v"), axis=axis)
     assert (band.lo, band.hi) == pytest.approx((5.0 * math.exp(-h), 5.0 * math.exp(h)))
     # 4.68 and 5.0 are neighbouring grid points: their bands meet only at the geometric mean between them
-    other = checks.band_grid(statements._n("4.68", "rad s-1", "s", "", "grid_v"), axis=axis)
+    other = tolerance.band_grid(statements._n("4.68", "rad s-1", "s", "", "grid_v"), axis=axis)
     assert other.hi == pytest.approx(band.lo) and other.hi == pytest.approx(math.sqrt(4.6884 * 5.0), rel=1e-4)
     # 20.0 is no grid point (19.33, 20.62): its digits' interval, widened by half a step
-    off = checks.band_grid(statements._n("20.0", "rad s-1", "s", "", "grid_v"), axis=axis)
+    off = tolerance.band_grid(statements._n("20.0", "rad s-1", "s", "", "grid_v"), axis=axis)
     assert (off.lo, off.hi) == pytest.approx((19.95 * math.exp(-h), 20.1 * math.exp(h)))
 
 
 def test_a_grid_band_in_incident_frequency_is_the_encounter_band_carried_by_v8():
-    axis = checks.Axis(checks.GRID_V, "omega_i", 10.0)
-    band = checks.band_grid(statements._n("3.15", "rad s-1", "s", "", "grid_v"), axis=axis)
-    h = checks.GRID_V.half_step
-    g = checks.GRID_V.points()[33]                                    # 8.3685: the null at 10 kts
-    expect = checks.incident_ahead(np.array([g * math.exp(-h), g * math.exp(h)]), 10.0)
+    axis = grids.Axis(grids.GRID_V, "omega_i", 10.0)
+    band = tolerance.band_grid(statements._n("3.15", "rad s-1", "s", "", "grid_v"), axis=axis)
+    h = grids.GRID_V.half_step
+    g = grids.GRID_V.points()[33]                                    # 8.3685: the null at 10 kts
+    expect = grids.incident_ahead(np.array([g * math.exp(-h), g * math.exp(h)]), 10.0)
     assert (band.lo, band.hi) == pytest.approx(tuple(expect))
     # and back: the encounter frequencies of the band's ends, ω_i + ω_i² V/G, are half a step from the grid point
-    we = checks.encounter(np.array([band.lo, band.hi]), 10.0)
+    we = grids.encounter(np.array([band.lo, band.hi]), 10.0)
     assert np.log(we / g) == pytest.approx([-h, h])
 
 
 def test_the_other_classes_at_their_boundaries():
-    approx = checks.band_approximately(statements._n("12", "1", "s", "", "approximately"))
+    approx = tolerance.band_approximately(statements._n("12", "1", "s", "", "approximately"))
     assert (approx.lo, approx.hi) == pytest.approx((10.8, 13.2))
-    pair = checks.band_approximately(statements._n("0", "1", "s", "", "approximately"), scale=4.0)
+    pair = tolerance.band_approximately(statements._n("0", "1", "s", "", "approximately"), scale=4.0)
     assert (pair.lo, pair.hi) == pytest.approx((-0.4, 0.4))
-    parts = checks.band_parts(statements._n("1e-3", "1", "s", "", "parts"))
+    parts = tolerance.band_parts(statements._n("1e-3", "1", "s", "", "parts"))
     assert parts.holds(1e-3) and parts.holds(0.00999) and not parts.holds(0.01) and not parts.holds(0.00099)
-    order = checks.band_order(statements._n("10", "1", "s", "", "order"))
+    order = tolerance.band_order(statements._n("10", "1", "s", "", "order"))
     assert order.holds(3.17) and order.holds(31.6) and not order.holds(3.15) and not order.holds(31.7)
-    record = checks.band_record(statements._n("5.04", "1", "s", "", "record"))
+    record = tolerance.band_record(statements._n("5.04", "1", "s", "", "record"))
     # a period of 2π/5.04 = 1.2467 s: the 3 s record holds two, 2.4933 s, and 0.05 s of it is 2.005 %
     assert (record.lo, record.hi) == pytest.approx((5.04 * (1 - 0.05 / 2.4933), 5.04 * (1 + 0.05 / 2.4933)), rel=1e-4)
-    lm = checks.band_lm_grid(statements._n("4", "1", "s", "", "lm_grid"))
+    lm = tolerance.band_lm_grid(statements._n("4", "1", "s", "", "lm_grid"))
     assert (lm.lo, lm.hi) == (3.5, 4.5)
 
 
 def test_no_claim_carries_a_tolerance_of_its_own():
     for c in checks.CHECKS:
-        assert c.claim.resolution in checks.TOLERANCE_CLASSES, c.key           # every band comes from a class
+        assert c.claim.resolution in tolerance.TOLERANCE_CLASSES, c.key           # every band comes from a class
         if c.claim.resolution.startswith("grid"):
             assert c.axis is not None and c.axis.grid.name == c.claim.resolution, c.key
         if c.scale is not None:               # only the complex pairs of ch. III.F: 10 % of |a + bj|
@@ -185,27 +191,26 @@ def test_statements_about_figures_with_several_speeds_are_held_at_every_speed():
 
 
 # --- the statuses, on synthetic checks -----------------------------------------------------------------
-def test_table_gives_every_status_and_says_which_sibling_matches(monkeypatch):
+def test_table_gives_every_status_and_says_which_sibling_matches():
     grid = statements._n("5.0", "rad s-1", "synthetic", "q", "grid_v")
     flat = statements._n("4.68", "rad s-1", "synthetic", "q", "grid_v")
-    axis = checks.Axis(checks.GRID_V, "omega_e", 20.0)
+    axis = grids.Axis(grids.GRID_V, "omega_e", 20.0)
     words = statements._w("synthetic", "q")
     lm = statements._n("5.46", "rad s-1", "synthetic", "q", kind="other model")
-    checks = [
-        checks.Check("in", grid, "synthetic", lambda ds: 4.9, axis=axis, feature="f"),
-        checks.Check("sibling", flat, "synthetic", lambda ds: 4.9, axis=axis, feature="f"),
-        checks.Check("out", grid, "synthetic", lambda ds: 5.5, axis=axis),
-        checks.Check("unstable", grid, "synthetic", lambda ds: 5.0, axis=axis, require=lambda ds: (False, "unstable")),
-        checks.Check("holds", words, "synthetic", lambda ds: checks.Result(1.0, True, "seen")),
-        checks.Check("fails", words, "synthetic", lambda ds: False),
-        checks.Check("beside", lm, "synthetic", lambda ds: 4.9),
-        checks.Check("nan", grid, "synthetic", lambda ds: float("nan"), axis=axis),
+    synthetic = [
+        checks.Check("in", grid, "synthetic", lambda ds, reading: 4.9, axis=axis, feature="f"),
+        checks.Check("sibling", flat, "synthetic", lambda ds, reading: 4.9, axis=axis, feature="f"),
+        checks.Check("out", grid, "synthetic", lambda ds, reading: 5.5, axis=axis),
+        checks.Check("unstable", grid, "synthetic", lambda ds, reading: 5.0, axis=axis, require=lambda ds, reading: (False, "unstable")),
+        checks.Check("holds", words, "synthetic", lambda ds, reading: checks.Result(1.0, True, "seen")),
+        checks.Check("fails", words, "synthetic", lambda ds, reading: False),
+        checks.Check("beside", lm, "synthetic", lambda ds, reading: 4.9),
+        checks.Check("nan", grid, "synthetic", lambda ds, reading: float("nan"), axis=axis),
         checks.Check("no_data", grid, "synthetic", None, axis=axis, note="needs data we do not have"),
-        checks.Check("elsewhere", grid, "another_study", lambda ds: 5.0, axis=axis),
+        checks.Check("elsewhere", grid, "another_study", lambda ds, reading: 5.0, axis=axis),
     ]
-    monkeypatch.setattr(claims, "CHECKS", checks)
-    t = checks.table(xr.Dataset(), "synthetic")
-    assert list(t.index) == [c.key for c in checks[:-1]]                      # only this study's
+    t = checks.table(xr.Dataset(), "synthetic", checks=synthetic)
+    assert list(t.index) == [c.key for c in synthetic[:-1]]                      # only this study's
     assert dict(t.status) == {"in": "reproduced", "sibling": "differs", "out": "differs", "unstable": "differs",
                               "holds": "reproduced", "fails": "differs", "beside": "beside", "nan": "not found",
                               "no_data": "not reproducible"}
@@ -215,7 +220,7 @@ def test_table_gives_every_status_and_says_which_sibling_matches(monkeypatch):
 
 
 def test_calibrated_claims_are_the_ones_the_readings_were_chosen_on():
-    by = checks.calibrated_by()
+    by = readings.calibrated_by()
     assert set(by) <= set(KEYS), sorted(set(by) - set(KEYS))
     for c in checks.CHECKS:
         assert (c.kind == "calibrated") == (c.key in by and c.claim.kind == "model"), c.key
@@ -225,7 +230,7 @@ def test_calibrated_claims_are_the_ones_the_readings_were_chosen_on():
 
 def test_every_reading_is_on_the_reading_page_and_at_its_parameter():
     page = (BOOK / "reading_the_source.md").read_text()
-    for r in checks.READINGS:
+    for r in readings.READINGS:
         assert r.name in page, r.name
         for key in r.calibrated_on:                  # "nulls.x_10kts, _20kts" names nulls.x_20kts too
             stem = re.sub(r"_\d+kts$", "", key)
@@ -255,7 +260,7 @@ def _bode(values_by_speed, omega_e=W):
 def test_curve_selects_sorts_and_takes_thesis_decibels():
     order = np.random.default_rng(3).permutation(len(W))
     ds = _bode({10.0: W[order] ** -2.0, 20.0: W[order] ** -1.0}, omega_e=W[order])
-    we, y = checks.curve(ds, "pitch", 2.0, 10.0, speed_kts=20.0)
+    we, y = reductions.curve(ds, "pitch", 2.0, 10.0, speed_kts=20.0)
     assert np.all(np.diff(we) > 0) and we[0] >= 2.0 and we[-1] <= 10.0
     assert np.allclose(y, -10 * np.log10(we), rtol=1e-12)            # 10 log10 |H| (V-3)
 
@@ -264,9 +269,9 @@ def test_a_resonance_is_found_within_a_quarter_octave_and_refined():
     """|1/(w_n² − w² + 2jζ w_n w)| peaks at w_n (1 − 2ζ²)^½; a higher peak outside the window must not be taken."""
     two = np.where(W < 11.0, _second_order(W, 4.7, 0.05), 10 * _second_order(W, 15.0, 0.02))
     ds = _bode({20.0: two})
-    e = checks.feature(ds, "pitch", 5.0, "max", speed_kts=20.0)
+    e = reductions.feature(ds, "pitch", 5.0, "max", speed_kts=20.0)
     assert abs(np.log(e.x / (4.7 * np.sqrt(1 - 2 * 0.05**2)))) < 0.1 * STEP
-    assert checks.feature(ds, "pitch", 8.0, "max", speed_kts=20.0) is None      # no peak within 8/2^¼ … 8·2^¼
+    assert reductions.feature(ds, "pitch", 8.0, "max", speed_kts=20.0) is None      # no peak within 8/2^¼ … 8·2^¼
 
 
 def test_a_null_and_its_depth():
@@ -275,34 +280,34 @@ def test_a_null_and_its_depth():
     w0, eps = 8.36, 0.2
     h = (W - w0 + 1j * eps) / (W + 10.0)
     ds = _bode({10.0: h})
-    e = checks.feature(ds, "pitch", 8.36, "min", speed_kts=10.0)
+    e = reductions.feature(ds, "pitch", 8.36, "min", speed_kts=10.0)
     assert abs(np.log(e.x / (w0 + eps**2 / (w0 + 10.0)))) < 0.1 * STEP
     mag = lambda w: 10 * np.log10(abs((w - w0 + 1j * eps) / (w + 10.0)))
     side = min(max(mag(w) for w in W[(W >= w0 / 2**0.5) & (W <= w0)]), max(mag(w) for w in W[(W >= w0) & (W <= w0 * 2**0.5)]))
     assert e.prominence == pytest.approx(side - mag(w0 + eps**2 / (w0 + 10.0)), abs=0.05)
-    assert e.prominence > checks.DB_MARGIN
-    assert checks.feature(_bode({10.0: W ** -2.0}), "pitch", 8.36, "min", speed_kts=10.0) is None
+    assert e.prominence > tolerance.DB_MARGIN
+    assert reductions.feature(_bode({10.0: W ** -2.0}), "pitch", 8.36, "min", speed_kts=10.0) is None
 
 
 @pytest.mark.parametrize("n", [2, 4])
 def test_slope_per_octave_of_a_power_law(n):
     x, y = W, -10 * n * np.log10(W)
-    assert checks.slope_per_octave(x, y, 7.3, 14.6) == pytest.approx(-10 * n * np.log10(2), rel=1e-9)
+    assert series.slope_per_octave(x, y, 7.3, 14.6) == pytest.approx(-10 * n * np.log10(2), rel=1e-9)
 
 
 def test_period_frequency_ignores_a_drift_and_half_cycles_measure_decay():
     t = np.arange(0, 3.0001, 0.05)
     y = -0.02 * t + 0.05 * np.exp(-0.3 * t) * np.sin(5.3 * t)
-    assert checks.period_frequency(t, y) == pytest.approx(5.3, rel=0.02)
-    n = len(checks.half_cycles(t, y)) - 1                 # swings between half-cycle peaks, π/5.3 s apart
-    assert checks.decay(t, y) == pytest.approx(np.exp(-0.3 * (n - 1) * np.pi / 5.3), rel=0.1)
-    assert checks.decay(t, -0.02 * t + 0.05 * np.exp(0.2 * t) * np.sin(5.3 * t)) > 1      # growing
+    assert series.crossing_frequency(t, y, about_drift=True) == pytest.approx(5.3, rel=0.02)
+    n = len(series.half_cycles(t, y)) - 1                 # swings between half-cycle peaks, π/5.3 s apart
+    assert series.decay(t, y) == pytest.approx(np.exp(-0.3 * (n - 1) * np.pi / 5.3), rel=0.1)
+    assert series.decay(t, -0.02 * t + 0.05 * np.exp(0.2 * t) * np.sin(5.3 * t)) > 1      # growing
 
 
 def test_on_grid_samples_the_thesis_grid_points():
     ds = _bode({20.0: W ** -1.0})
-    x, y = checks.on_grid(ds, "pitch", checks.Axis(checks.GRID_V, "omega_e", 20.0), speed_kts=20.0)
-    assert np.allclose(x, checks.GRID_V.points()) and np.allclose(y, -10 * np.log10(x), atol=1e-9)
+    x, y = reductions.on_grid(ds, "pitch", grids.Axis(grids.GRID_V, "omega_e", 20.0), speed_kts=20.0)
+    assert np.allclose(x, grids.GRID_V.points()) and np.allclose(y, -10 * np.log10(x), atol=1e-9)
 
 
 def test_width_3db_of_a_second_order_resonance():
@@ -312,7 +317,7 @@ def test_width_3db_of_a_second_order_resonance():
     w = np.geomspace(3.0, 7.0, 20001)
     ds = xr.Dataset({"pitch": (("speed_kts", "omega_e"), _second_order(w, 5.0, zeta)[None])},
                     coords={"speed_kts": [20.0], "omega_e": w})
-    assert checks.width_3db(ds, "pitch", 5.0, speed_kts=20.0) == pytest.approx(2 * np.sqrt(3) * zeta, rel=0.03)
+    assert reductions.width_3db(ds, "pitch", 5.0, speed_kts=20.0) == pytest.approx(2 * np.sqrt(3) * zeta, rel=0.03)
 
 
 # --- the listing's conditions: the V = 33 ft/s reading ------------------------------------------------------
@@ -326,28 +331,17 @@ def test_the_listing_iteration_at_33_ft_s_prints_the_table_and_at_33_6_does_not(
     assert float(at33.listing_speed_ft_s) == pytest.approx(33.0)
 
 
-def test_a_golden_dataset_without_the_listing_run_is_completed_by_the_same_chapter_function():
-    from xr3model.pipeline import runner
-    from xr3model.study import registry
-    fresh = registry.run("time_validation", runner.golden_parameters()["time_validation"])
-    golden = io.open_dataset(GOLDEN / "time_validation.nc")
-    if "listing_theta_deg" in golden:
-        pytest.skip("the golden dataset already holds the listing run")
-    got = checks._derived(golden, "listing_theta_deg", checks._listing_step)
-    xr.testing.assert_allclose(got, fresh.listing_theta_deg, rtol=1e-12)
-
-
 # --- the stored sensitivity table -------------------------------------------------------------------------
 def test_the_stored_sensitivity_table_is_current():
     """``xr3 claims sensitivity`` re-ran every study (but the describing function) at the golden parameters;
     its 'as chosen' statuses must be today's golden verdicts, or the table is stale."""
-    s = pd.read_csv(Path(checks.__file__).parent / checks.SENSITIVITY_FILE)
+    s = pd.read_csv(resources.files("xr3model").joinpath(checks.SENSITIVITY_FILE))
     chosen = s[s.reading == "chosen"].set_index("key").status
     skipped = {c.key for c in checks.CHECKS if c.study in checks.SENSITIVITY_SKIP}
     expected = VERDICTS.status[[k for k in VERDICTS.index if k not in skipped]]
     stale = {k: (chosen.get(k), v) for k, v in expected.items() if chosen.get(k) != v}
-    assert not stale, f"regenerate with `xr3 claims sensitivity`: {stale}"
-    labels = {label for _, label, _ in checks._alternatives()}
+    assert not stale, f"regenerate with `xr3 claims sensitivity --params tests/golden/params.json`: {stale}"
+    labels = {label for _, label, _ in readings.alternatives()}
     assert set(s.alternative) - {"as chosen"} == labels
 
 

@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 
 from xr3model import CraftParams, TrimError
-from xr3model.thesis import checks, statements
+from xr3model.thesis import statements
+from xr3model.thesis.evaluate import Check
+from xr3model.thesis.grids import LISTING_SPEED_KTS
 from xr3model.model import forces, plenum
 from xr3model.model.trim import trim
 from xr3model.model.trim import residuals
@@ -25,10 +27,11 @@ def test_root_is_an_equilibrium_of_the_nonlinear_model(params, op):
 @pytest.mark.parametrize("key", ["pbbar_lbf_ft2", "draft_in", "theta_deg"])
 def test_trim_against_the_table(params, key):
     # the table was printed by the time-domain listing's own iteration at its card V=33. ft/s (claims page)
-    op = trim(params.replace(speed_kts=checks.LISTING_SPEED_KTS), method="thesis")
-    claim, tol = statements.TRIM_TABLE_LINEAR[key], checks.TRIM_TOLERANCE[key]
+    op = trim(params.replace(speed_kts=LISTING_SPEED_KTS), method="thesis")
+    claim = statements.TRIM_TABLE_LINEAR[key]
+    band = Check("", claim, "", None).band()          # the claim's tolerance class: its printed digits
     ours = {"pbbar_lbf_ft2": op.pbbar_lbf_ft2, "draft_in": op.draft_in, "theta_deg": op.theta_deg}[key]
-    assert tol.holds(ours, claim.value), f"{key}: ours {ours:.4f}, thesis {claim.value} ({claim.source}), {tol.describe()}"
+    assert band.holds(ours), f"{key}: ours {ours:.4f}, thesis {claim.value} ({claim.source}), {band.describe()}"
 
 
 def test_thesis_iteration_stops_where_the_thesis_says(params, op):

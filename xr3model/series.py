@@ -6,6 +6,16 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 
+def sign_changes(x, y):
+    """Where y changes sign between two neighbouring samples: (the x of each change by linear interpolation,
+    whether y rises through zero there, the index of the sample before it).  Samples exactly zero are no
+    sign of their own (see :func:`zero_crossings`)."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    s = np.sign(y)
+    i = np.nonzero(s[:-1] * s[1:] < 0)[0]
+    return x[i] - y[i] * (x[i + 1] - x[i]) / (y[i + 1] - y[i]), s[i + 1] > 0, i
+
+
 def zero_crossings(x, y) -> np.ndarray:
     """The x at which y changes sign, by linear interpolation between samples (NaNs skipped).
 
@@ -15,8 +25,7 @@ def zero_crossings(x, y) -> np.ndarray:
     ok = np.isfinite(y)
     x, y = x[ok], y[ok]
     s = np.sign(y)
-    i = np.nonzero(s[:-1] * s[1:] < 0)[0]
-    found = list(x[i] - y[i] * (x[i + 1] - x[i]) / (y[i + 1] - y[i]))
+    found = list(sign_changes(x, y)[0])
     nonzero = np.nonzero(s)[0]
     for a, b in zip(nonzero[:-1], nonzero[1:]):
         if b > a + 1 and s[a] * s[b] < 0:               # zeros strictly between opposite signs
@@ -24,41 +33,89 @@ def zero_crossings(x, y) -> np.ndarray:
     return np.sort(np.array(found, dtype=float))
 
 
-def crossing_frequency(time_s, y) -> float:
-    """Angular frequency π / (mean half period) from the zero crossings of an oscillation y(t);
-    NaN with fewer than two crossings."""
-    t = zero_crossings(time_s, y)
-    return float(np.pi / np.mean(np.diff(t))) if len(t) > 1 else float("nan")
+def detrended(t, y):
+    """(t, y − its least-squares straight line), the NaNs dropped: the oscillation about a slow drift."""
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    ok = np.isfinite(y)
+    t, y = t[ok], y[ok]
+    return t, y - np.polyval(np.polyfit(t, y, 1), t)
 
 
-def _parabola_vertex(x, y, i):
-    """Vertex of the parabola through (x, y)[i−1 : i+2] (x on a log scale for exponential grids)."""
+def crossing_frequency(time_s, y, about_drift: bool = False) -> float:
+    """Angular frequency of an oscillation y(t) from its zero crossings: π / (mean half period); NaN with
+    fewer than two crossings.
+
+    ``about_drift``: the oscillation about its least-squares straight line (:func:`detrended`), measured as
+    2π over the mean full period between successive crossings in the same direction (what is left of an
+    offset moves the up and down crossings oppositely, and a full period cancels it); NaN with fewer than
+    two crossings in one direction.  Ch. IV.C reads the step run's pitch-rate frequency this way."""
+    if not about_drift:
+        t = zero_crossings(time_s, y)
+        return float(np.pi / np.mean(np.diff(t))) if len(t) > 1 else float("nan")
+    t, y = detrended(time_s, y)
+    tc, up, _ = sign_changes(t, y)
+    periods = np.concatenate([np.diff(tc[up]), np.diff(tc[~up])])
+    return float(2 * np.pi / periods.mean()) if len(periods) else float("nan")
+
+
+def half_cycles(t, y) -> np.ndarray:
+    """The signed peak of each complete half cycle of the series about its drift (the largest |y| between
+    two successive zero crossings of :func:`detrended`)."""
+    t, y = detrended(t, y)
+    _, _, i = sign_changes(t, y)
+    peaks = []
+    for a, b in zip(i[:-1], i[1:]):
+        seg = y[a + 1:b + 1]
+        peaks.append(seg[np.argmax(np.abs(seg))])
+    return np.array(peaks)
+
+
+def decay(t, y) -> float:
+    """The last over the first swing between successive half-cycle peaks (an offset cancels in a swing):
+    below 1 a decaying oscillation, above 1 a growing one."""
+    swings = np.abs(np.diff(half_cycles(t, y)))
+    return float(swings[-1] / swings[0]) if len(swings) >= 2 else float("nan")
+
+
+def parabola_vertex(x, y, i) -> tuple[float, float]:
+    """Vertex (x, y) of the parabola through (x, y)[i−1 : i+2], x on a log scale (exponential grids);
+    the sample itself where the three are collinear."""
     lx = np.log(x[i - 1:i + 2])
-    a, b, _ = np.polyfit(lx, y[i - 1:i + 2], 2)
-    return float(np.exp(-b / (2 * a))) if a != 0 else float(x[i])
+    a, b, c = np.polyfit(lx, y[i - 1:i + 2], 2)
+    return (float(np.exp(-b / (2 * a))), float(c - b * b / (4 * a))) if a != 0 else (float(x[i]), float(y[i]))
+
+
+def local_extremum_indices(y, kind: str) -> np.ndarray:
+    """Indices of the interior local maxima (``kind="max"``) or minima (``"min"``) of the samples y."""
+    if kind not in ("max", "min"):
+        raise ValueError(f"kind={kind!r}: valid are 'max', 'min'")
+    y = np.asarray(y, dtype=float)
+    s = 1.0 if kind == "max" else -1.0
+    return np.nonzero((s * y[1:-1] > s * y[:-2]) & (s * y[1:-1] >= s * y[2:]))[0] + 1
 
 
 def local_extrema(x, y, kind: str) -> np.ndarray:
     """Frequencies of the interior local maxima (``kind="max"``) or minima (``"min"``) of y(x), each
-    refined by a parabola in log x through its three samples.  y is taken as given (e.g. in dB)."""
-    if kind not in ("max", "min"):
-        raise ValueError(f"kind={kind!r}: valid are 'max', 'min'")
+    refined by a parabola in log x through its three samples (:func:`parabola_vertex`).  y is taken as
+    given (e.g. in dB)."""
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    s = 1.0 if kind == "max" else -1.0
-    i = np.nonzero((s * y[1:-1] > s * y[:-2]) & (s * y[1:-1] >= s * y[2:]))[0] + 1
-    return np.array([_parabola_vertex(x, y, j) for j in i])
+    return np.array([parabola_vertex(x, y, j)[0] for j in local_extremum_indices(y, kind)])
 
 
 def peak_frequency(x, y) -> float:
-    """Frequency of the largest value of y(x), refined as in :func:`local_extrema`."""
+    """Frequency of the largest value of y(x), refined as in :func:`local_extrema`; x by magnitude when all
+    of it is negative (an overrunning following sea, ω_e < 0), the sign restored."""
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    sign = -1.0 if np.all(x < 0) else 1.0
+    x = np.abs(x) if sign < 0 else x
     i = int(np.nanargmax(y))
-    return _parabola_vertex(x, y, i) if 0 < i < len(x) - 1 else float(x[i])
+    return sign * (parabola_vertex(x, y, i)[0] if 0 < i < len(x) - 1 else float(x[i]))
 
 
 def slope_per_octave(x, y_db, x0: float, x1: float) -> float:
-    """Least-squares slope of y_db against log2 x over x0 ≤ x ≤ x1 (dB per octave)."""
-    x, y = np.asarray(x, dtype=float), np.asarray(y_db, dtype=float)
+    """Least-squares slope of y_db against log2 |x| over x0 ≤ |x| ≤ x1 (dB per octave; a negative
+    encounter frequency by its magnitude)."""
+    x, y = np.abs(np.asarray(x, dtype=float)), np.asarray(y_db, dtype=float)
     sel = (x >= x0) & (x <= x1) & np.isfinite(y)
     return float(np.polyfit(np.log2(x[sel]), y[sel], 1)[0])
 
@@ -151,3 +208,15 @@ def wave_lines(time_s, theta_deg, heave_ft, gap_area_ft2, omega_e: float) -> dic
     return dict(forced_deg=abs(lines[1.0]), half_deg=abs(lines[0.5]), second_deg=abs(lines[2.0]),
                 free_deg=float(np.sqrt(2) * rest.std()), free_rad_s=omega_f,
                 heave_ft=abs(heave[1.0]), gap_max_ft2=float(gap.max()), gap_fraction=float(np.mean(gap > 0)))
+
+
+def db(x, factor: float = 10.0):
+    """Gain in decibels as the thesis defines it, G = 10 log10 |H| (V-3); ``factor`` 20 is the amplitude
+    convention, a documented alternative reading.  A numpy array gives one new array (no temporaries: the
+    batched response takes it of 10⁶ points); an xarray object stays one."""
+    if isinstance(x, np.ndarray):
+        out = np.abs(x)
+        np.log10(out, out=out)
+        out *= factor
+        return out
+    return factor * np.log10(np.abs(x))

@@ -340,9 +340,9 @@ _CLAIMS_HEAD = ('<colgroup><col class="xr3-c-verdict"><col class="xr3-c-what"><c
 
 
 def claims(ds, study: str):
-    """The chapter's claims (``claims.table(ds, study)``) as a table that fits the text column."""
-    from xr3model.thesis import checks as _claims
-    frame = _normalise(_claims.table(ds, study).assign(study=study))
+    """The chapter's claims (``checks.table(ds, study)``) as a table that fits the text column."""
+    from xr3model.thesis import checks
+    frame = _normalise(checks.table(ds, study).assign(study=study))
     if frame.empty:
         return _HTML('<p class="xr3-none">The thesis quotes no number for this chapter.</p>')
     counts = frame.status.value_counts()

@@ -5,7 +5,7 @@
     xr3 studies sync [--check]  regenerate the notebooks' parameters cells
     xr3 studies run [NAME …] [-p NAME VALUE …]
     xr3 sweep STUDY -p NAME 10,20,30 -p NAME 6000:7000:5 [--workers 2 | --scheduler ADDRESS]
-    xr3 claims [table|golden|sensitivity]   the claims on the golden datasets; write their verdicts; the alternatives
+    xr3 claims [table --results DIR | sensitivity --params FILE]   the claims on a folder of datasets; the alternatives
     xr3 book
     xr3 all [--force]          every study whose inputs changed (thesis defaults), then the book
 
@@ -117,23 +117,17 @@ def _sweep(args) -> int:
     return 0
 
 
-def _golden(args) -> int:
-    import tempfile
-    with tempfile.TemporaryDirectory(prefix="xr3-golden-") as tmp:
-        for path in runner.regenerate_golden(Path(tmp), args.names):
-            print(f"golden: {path}")
-    return 0
-
-
 def _claims(args) -> int:
-    from xr3model.thesis import checks
-    if args.action == "golden":
-        for path in checks.write_golden():
-            print(f"golden: {_shown(path)}")
-    elif args.action == "sensitivity":
-        print(f"sensitivity: {_shown(claims.write_sensitivity())}")
+    if args.action == "sensitivity":
+        from xr3model.study.sensitivity import write_sensitivity
+        if args.params is None:
+            raise SystemExit("xr3 claims sensitivity: --params FILE is required (a JSON of per-study parameters, "
+                             "e.g. tests/golden/params.json)")
+        print(f"sensitivity: {_shown(write_sensitivity(json.loads(args.params.read_text())))}")
     else:
-        print(checks.headline(checks.golden_table()))
+        from xr3model.study.claims_table import evaluate
+        from xr3model.thesis.evaluate import headline
+        print(headline(evaluate(args.results)))
     return 0
 
 
@@ -191,16 +185,17 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("--scheduler", default=None, metavar="ADDRESS", help="run on a dask.distributed scheduler instead")
     w.add_argument("--out", type=Path, default=None, metavar="DIR", help="folder of the sweep (default results/sweeps)")
     w.set_defaults(func=_sweep)
-    c = sub.add_parser("claims", help="the thesis's claims on the golden datasets; regenerate their verdicts on purpose")
-    c.add_argument("action", nargs="?", default="table", choices=("table", "golden", "sensitivity"),
-                   help="table: print the counts; golden: rewrite tests/golden/claims_status.csv and "
-                   "claims_reproduced.txt from the golden datasets; sensitivity: re-run the studies at every "
-                   "alternative reading and store xr3model/data/claims_sensitivity.csv")
+    c = sub.add_parser("claims", help="the thesis's claims on a folder of study datasets; the alternative readings")
+    c.add_argument("action", nargs="?", default="table", choices=("table", "sensitivity"),
+                   help="table: print the counts of the claims on the datasets of --results; sensitivity: re-run the "
+                   "studies at every alternative reading with the parameters of --params and store "
+                   "xr3model/data/claims_sensitivity.csv")
+    c.add_argument("--results", type=Path, default=Path("results"), metavar="DIR",
+                   help="folder of the studies' datasets <study>.nc (default results; tests/golden for the golden ones)")
+    c.add_argument("--params", type=Path, default=None, metavar="FILE",
+                   help="sensitivity: a JSON of per-study parameters (pass tests/golden/params.json)")
     c.set_defaults(func=_claims)
     sub.add_parser("book", help="build the book from the executed studies").set_defaults(func=_book)
-    g = sub.add_parser("golden", help="regenerate tests/golden from the golden parameters (on purpose)")
-    g.add_argument("names", nargs="*", metavar="NAME", help="only these studies' datasets (the verdicts are always rewritten)")
-    g.set_defaults(func=_golden)
     a = sub.add_parser("all", help="every study with the thesis defaults (those whose inputs changed), then the book")
     a.add_argument("--force", action="store_true", help="rerun every study, changed or not")
     a.add_argument("--jobs", type=_positive_int, default=2, metavar="N",

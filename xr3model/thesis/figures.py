@@ -46,7 +46,7 @@ class Quoted:
     def value(self):
         """The thesis's Claim, or None if ``xr3model.thesis.statements`` no longer has it."""
         from xr3model.thesis import statements
-        return getattr(thesis, self.table, {}).get(self.claim)
+        return getattr(statements, self.table, {}).get(self.claim)
 
 
 _DRAWING = "a drawing of the craft or of its forces, explained in the text of ch. II"

@@ -219,7 +219,7 @@ _VIc2 = ("The linear system predicts a sharp roll-off in pitch response from the
 _VIc3 = ("The linear system and observed data do not agree well in pitch rate, the linear system predicting an "
          "increasing response from the low-frequency end until resonance, while observed data shows, as should be "
          "expected, a low-frequency roll-off to a relatively flat mid-range response.")
-_VIIB = ("The 15 dB discrepancy between the Loads and Motions program, which assumes a plenum wave, and this linear "
+_VIIB_DISCREPANCY = ("The 15 dB discrepancy between the Loads and Motions program, which assumes a plenum wave, and this linear "
          "model, which does not, indicates this to be a vital factor in the accuracy of any model.")
 
 _L1a, _L1b, _L1c, _L1d = "ch. V.E.1.a (Fig 17)", "ch. V.E.1.b (Fig 19)", "ch. V.E.1.c (Fig 21)", "ch. V.E.1.d (Fig 23)"
@@ -355,7 +355,7 @@ AHEAD = {
     "null_wavelength_n3": _n("6.6", "ft", _L1a, _V1a3, kind="arithmetic"),
     "lm_null_three_halves": _n("3/2", "1", _L1a, _V1a4, kind="arithmetic"),
     "heave_vs_lm_consistent": _n("12", "dB", "ch. V.E.1, V.E.1.a-c, VII.B", _V1b + " / " + _V1a2 + " / " + _V1b1
-                                 + " / " + _VIIB, kind="arithmetic"),
+                                 + " / " + _VIIB_DISCREPANCY, kind="arithmetic"),
 }
 NULLS = {   # ch. V.E.1 and V.E.1.d: the nulls and nodes against incident frequency and L/lambda
     "heave_null_n1": _n("3.14", "rad s-1", "ch. V.E.1", _V1d, "grid_v"),

@@ -8,11 +8,11 @@ from dataclasses import dataclass
 import pandas as pd
 import xarray as xr
 
-from xr3model.thesis import checks
 from xr3model.sea import waves
 from xr3model.frequency.forcing import predicted_nulls
 from xr3model.params import CraftParams
-from xr3model.frequency.response import db, frequency_response
+from xr3model.series import db, peak_frequency
+from xr3model.frequency.response import frequency_response
 from xr3model.study.settings import setting
 from xr3model.study.registry import finish
 from xr3model.study.chapters.grids import EncounterGrid
@@ -36,8 +36,10 @@ def summary(ds: xr.Dataset) -> pd.DataFrame:
     for v in ds.speed_kts.values:
         for h in ds.hull_wavenumber.values:
             s = ds.sel(hull_wavenumber=h)
+            pitch = s.pitch.sel(speed_kts=v, heading_deg=90.0)
+            band = (pitch.omega_e >= 2.0) & (pitch.omega_e <= 12.0)
             rows.append({"speed [kt]": v, "along-hull wave number": h,
                          f"heave at {float(ds.omega_e[0]):g} rad/s [dB]": float(db(s.heave.sel(speed_kts=v, heading_deg=90.0)[0])),
-                         "pitch peak [rad/s]": checks.peak(s, "pitch", 2.0, 12.0, heading_deg=90.0, speed_kts=v),
+                         "pitch peak [rad/s]": peak_frequency(pitch.omega_e[band], db(pitch[band])),
                          "pitch peak [dB]": float(db(s.pitch.sel(speed_kts=v, heading_deg=90.0)).max())})
     return pd.DataFrame(rows)

@@ -9,8 +9,10 @@ from pathlib import Path
 import pandas as pd
 import xarray as xr
 
-from xr3model.thesis import checks
-from xr3model.study import io
+from xr3model.study import claims_table, io
+from xr3model.thesis.evaluate import STATUSES, headline
+from xr3model.thesis.readings import READINGS
+from xr3model.thesis.tolerance import TOLERANCE_CLASSES
 from xr3model.study.settings import StudySettings
 
 
@@ -25,7 +27,7 @@ TEXT_COLUMNS = (("status", "status"), ("kind", "kind"), ("source", "source"), ("
 
 
 def run(results_dir: str) -> xr.Dataset:
-    table = checks.evaluate(results_dir)
+    table = claims_table.evaluate(results_dir)
     if table.empty:
         raise FileNotFoundError(f"the claims page gathers the studies' datasets, and {results_dir}/ holds none: "
                                 "run the studies first (xr3 all)")
@@ -35,26 +37,26 @@ def run(results_dir: str) -> xr.Dataset:
                      **{name: ("claim_key", table[col].astype(str).values) for name, col in TEXT_COLUMNS}},
                     coords={"claim_key": table.index.values})
     ds.attrs["inputs"] = ", ".join(sorted(p.name for p in Path(results_dir).glob("*.nc") if p.stem != "claims"))
-    ds.attrs["headline"] = checks.headline(table)
+    ds.attrs["headline"] = headline(table)
     return io.provenance(io.annotate(ds), None, "claims")
 
 
 def tolerance_classes() -> pd.DataFrame:
     """The tolerance classes, each with its derivation from the source (for the claims page)."""
-    return pd.DataFrame([{"class": c.name, "derivation": c.derivation} for c in checks.TOLERANCE_CLASSES.values()]
+    return pd.DataFrame([{"class": c.name, "derivation": c.derivation} for c in TOLERANCE_CLASSES.values()]
                         ).set_index("class")
 
 
 def readings() -> pd.DataFrame:
     """The readings of the source and the claims each was chosen on."""
     return pd.DataFrame([{"reading": r.name, "chosen": r.chosen, "calibrated on": ", ".join(r.calibrated_on) or "—",
-                          "alternatives re-run": "; ".join(r.alternatives) or "—"} for r in checks.READINGS]
+                          "alternatives re-run": "; ".join(r.alternatives) or "—"} for r in READINGS]
                         ).set_index("reading")
 
 
 def counts(ds: xr.Dataset) -> pd.DataFrame:
     """Claims by kind (rows) and status (columns)."""
     t = pd.DataFrame({"kind": ds.kind.values, "status": ds.status.values})
-    out = pd.crosstab(t.kind, t.status).reindex(columns=[s for s in checks.STATUSES if s in set(t.status)], fill_value=0)
+    out = pd.crosstab(t.kind, t.status).reindex(columns=[s for s in STATUSES if s in set(t.status)], fill_value=0)
     order = [k for k in ("independent", "calibrated", "consistency", "other model") if k in out.index]
     return out.loc[order]
