@@ -9,7 +9,12 @@ import scipy.linalg
 
 from xr3model import CraftParams, linearize
 from xr3model.model import forces
-from xr3model.ridecontrol import lqg as rc
+from xr3model.ridecontrol.plant import MEASUREMENTS, OUTPUTS, TRIAL_SEA, actuated_plant, wave_inputs
+from xr3model.ridecontrol.design import Weights, design
+from xr3model.ridecontrol.performance import (ZERO_LOOP, closed_loop_matrices, loop_frequency_response, loop_transfer,
+                                              margins, sensitivities)
+from xr3model.ridecontrol.digital import digital_from, discretize, sampled_pole_radius
+from xr3model.ridecontrol.schedule import Schedule, schedule
 from xr3model.study import registry
 from xr3model.model.trim import trim
 from xr3model.study.chapters import ride_control
@@ -20,7 +25,7 @@ FIN = CraftParams(fin_area_ft2=5.0)
 
 @pytest.fixture(scope="module")
 def designs():
-    return {v: rc.design(FIN.replace(speed_kts=v)) for v in (10.0, 20.0, 30.0)}
+    return {v: design(FIN.replace(speed_kts=v)) for v in (10.0, 20.0, 30.0)}
 
 
 # --- the actuated fin -------------------------------------------------------------------------------------
@@ -98,12 +103,12 @@ def test_closed_loop_poles_are_the_regulator_and_the_estimator(designs, speed):
     expected = np.sort_complex(np.concatenate([np.linalg.eigvals(m.aa - m.ba @ m.k), np.linalg.eigvals(m.aa - m.l @ m.cy)]))
     assert np.allclose(ev, expected, rtol=1e-6, atol=1e-6)
     assert len(ev) == 2 * n
-    assert np.linalg.eigvals(rc.closed_loop_matrices(d.plant, m)[0]).real.max() < 0
+    assert np.linalg.eigvals(closed_loop_matrices(d.plant, m)[0]).real.max() < 0
     assert np.all(d.closed_loop().poles().real < 0)
 
 
 def test_the_shaping_filter_has_the_spectrum_variance_and_peak():
-    d = rc.design(FIN)
+    d = design(FIN)
     f = d.wave_filter
     w = np.geomspace(0.01, 1e6, 800001)
     s = f.spectrum(w)
@@ -111,9 +116,9 @@ def test_the_shaping_filter_has_the_spectrum_variance_and_peak():
     assert np.allclose(np.trapezoid(s, w, axis=1), f.gain**2 / (4 * f.zeta * f.omega0), rtol=1e-4)
     assert np.allclose(s.max(axis=1), f.gain**2 / (4 * np.pi * f.zeta**2 * f.omega0**2), rtol=1e-4)
     # ... and they are the forcing spectra's: the variance over the incident frequency, the peak over the encounter one
-    sea = rc.Sea(0.375, 2 * np.pi / 2.2)
+    sea = TRIAL_SEA                                                          # the design sea of design()
     wi = np.geomspace(0.3, 30.0, 20001)
-    we, forcing, _ = rc.wave_inputs(d.plant, wi, sea)
+    we, forcing, _ = wave_inputs(d.plant, wi, sea)
     for i, row in enumerate(f.rows):
         rs = np.abs(forcing[:, row]) ** 2 * sea.values(wi)
         assert np.trapezoid(rs, wi) == pytest.approx(f.gain[i] ** 2 / (4 * f.zeta[i] * f.omega0[i]), rel=2e-3)
@@ -132,7 +137,7 @@ def _crossings(w, y):
 @pytest.mark.parametrize("speed", [10.0, 20.0, 30.0])
 def test_margins_against_the_loop_transfer_function_by_hand(designs, speed):
     d = designs[speed]
-    mg = rc.margins(d.loop())
+    mg = margins(d.loop())
     w = np.geomspace(0.01, 5000.0, 200001)
     # L(jw) = -C(jw) P(jw), each factor from its own resolvent (not python-control)
     p_ = np.linalg.solve(1j * w[:, None, None] * np.eye(6) - d.plant.a, np.broadcast_to(d.plant.b, (len(w), 6, 1)))
@@ -141,7 +146,7 @@ def test_margins_against_the_loop_transfer_function_by_hand(designs, speed):
     ac = m.aa - m.ba @ m.k - m.l @ m.cy
     c_ = np.linalg.solve(1j * w[:, None, None] * np.eye(len(ac)) - ac, np.broadcast_to(m.l, (len(w),) + m.l.shape))
     lw = -((-m.k) @ c_ @ pj)[:, 0, 0]
-    assert np.allclose(lw[::5000], rc.loop_frequency_response(d.plant, m, w[::5000]), rtol=1e-9)
+    assert np.allclose(lw[::5000], loop_frequency_response(d.plant, m, w[::5000]), rtol=1e-9)
     mag, phase = np.abs(lw), np.degrees(np.unwrap(np.angle(lw)))
     wgc = _crossings(w, np.log(mag))
     pm = [abs(((np.interp(np.log(x), np.log(w), phase) + 180.0) % 360.0 + 180.0) % 360.0 - 180.0) for x in wgc]
@@ -165,31 +170,31 @@ def test_the_loops_zero_at_steady_state_is_no_phase_crossover(designs):
     reports ω = 0 as a phase crossover where L's rounding error comes out negative (on this machine at 35 kts,
     the schedule held beyond its last design, the only one); the gain margin is over the crossovers at ω > 0
     (infinite when there is none), not 1/|rounding error|."""
-    plant = rc.actuated_plant(FIN.replace(speed_kts=35.0))
+    plant = actuated_plant(FIN.replace(speed_kts=35.0))
     p0 = plant.c_y @ np.linalg.solve(-plant.a, plant.b)                                 # P(0) = C (0 I − A)⁻¹ B
     assert np.abs(p0).max() < 1e-12 * np.abs(plant.c_y).max() * np.abs(np.linalg.inv(plant.a)).max()
-    sched = rc.Schedule((10.0, 20.0, 30.0), tuple(designs[v] for v in (10.0, 20.0, 30.0)))
-    lt = rc.loop_transfer(plant, sched.at(35.0))
+    sched = Schedule((10.0, 20.0, 30.0), tuple(designs[v] for v in (10.0, 20.0, 30.0)))
+    lt = loop_transfer(plant, sched.at(35.0))
     gm, _, _, wpc, _, _ = (np.atleast_1d(v) for v in control.stability_margins(lt, returnall=True))
-    assert all(1 / g < rc.ZERO_LOOP for g, w in zip(gm, wpc) if w == 0.0)
+    assert all(1 / g < ZERO_LOOP for g, w in zip(gm, wpc) if w == 0.0)
     finite = [abs(20 * np.log10(g)) for g, w in zip(gm, wpc) if w > 0]
-    assert rc.margins(lt)["gain_margin_db"] == (min(finite) if finite else np.inf)
+    assert margins(lt)["gain_margin_db"] == (min(finite) if finite else np.inf)
 
 
 def test_sensitivities_are_those_of_the_loop(designs):
     d = designs[20.0]
-    s, t = rc.sensitivities(d.plant, d.matrices)
+    s, t = sensitivities(d.plant, d.matrices)
     w = np.geomspace(0.1, 500.0, 50)
     sj = np.array([complex(np.ravel(s(1j * x))[0]) for x in w])
     tj = np.array([complex(np.ravel(t(1j * x))[0]) for x in w])
-    lj = rc.loop_frequency_response(d.plant, d.matrices, w)
+    lj = loop_frequency_response(d.plant, d.matrices, w)
     assert np.allclose(sj, 1 / (1 + lj), rtol=1e-8)
     assert np.allclose(tj, lj / (1 + lj), rtol=1e-8)
 
 
 # --- the schedule and the digital controller -----------------------------------------------------------------
 def test_scheduled_gains_are_the_design_gains_at_the_design_speeds():
-    sched = rc.schedule(FIN, [10.0, 20.0, 30.0])
+    sched = schedule(FIN, [10.0, 20.0, 30.0])
     for v, d in zip(sched.speeds_kts, sched.designs):
         m = sched.at(v)
         for name in ("k", "l", "aa", "ba", "cy"):
@@ -200,17 +205,17 @@ def test_scheduled_gains_are_the_design_gains_at_the_design_speeds():
     assert np.array_equal(sched.at(5.0).k, sched.designs[0].matrices.k)          # held outside the table
     assert np.array_equal(sched.at(35.0).k, sched.designs[-1].matrices.k)
     c = sched.digital_at(20.0, 0.02)
-    ad, bd, cy, kd, ld = rc.discretize(sched.designs[1], 0.02)
+    ad, bd, cy, kd, ld = discretize(sched.designs[1], 0.02)
     assert np.allclose(c.k, kd) and np.allclose(c.gy, ld)
 
 
 def test_discrete_design_tends_to_the_continuous_one():
-    d = rc.design(FIN)
-    kd = rc.discretize(d, 1e-4)[3]
+    d = design(FIN)
+    kd = discretize(d, 1e-4)[3]
     assert np.allclose(kd, d.matrices.k, rtol=2e-2, atol=1e-3 * np.abs(d.matrices.k).max())
     for dt in (0.02, 0.01):
-        c = rc.digital_from(*rc.discretize(d, dt), dt)
-        assert rc.sampled_pole_radius(d.plant, c) < 1
+        c = digital_from(*discretize(d, dt), dt)
+        assert sampled_pole_radius(d.plant, c) < 1
 
 
 # --- refusals --------------------------------------------------------------------------------------------------
@@ -229,10 +234,10 @@ def test_bad_weights_are_refused_naming_the_parameter(name, value, words):
     ("pitch_rate", -1.0, "positive semidefinite"), ("deflection_rate", 0.0, "positive definite"),
 ])
 def test_weights_check_says_why(field, value, words):
-    w = rc.Weights(**{field: value})
+    w = Weights(**{field: value})
     with pytest.raises(ValueError, match=f"weight_{field}.*{words}"):
-        rc.design(FIN, weights=w)
-    all_zero = rc.Weights(pitch_acceleration=0.0, pitch_rate=0.0, pitch_angle=0.0)
+        design(FIN, weights=w)
+    all_zero = Weights(pitch_acceleration=0.0, pitch_rate=0.0, pitch_angle=0.0)
     with pytest.raises(ValueError, match="all 0"):
         ride_control.Settings(weight_pitch_acceleration=0.0, weight_pitch_rate=0.0, weight_pitch_angle=0.0)
     with pytest.raises(ValueError):
@@ -242,7 +247,7 @@ def test_weights_check_says_why(field, value, words):
 def test_unstabilisable_design_is_refused():
     # without a fin the pitch mode is unstable above about 9 kts and nothing can move it
     with pytest.raises(ValueError, match=r"fin_area_ft2=0\.0: the design is not stabilisable") as err:
-        rc.design(CraftParams(speed_kts=20.0))
+        design(CraftParams(speed_kts=20.0))
     assert "unstable" in str(err.value) and "\n" not in str(err.value)
     with pytest.raises(ValueError, match="fin_area_ft2=0.0.*not stabilisable"):
         registry.run("ride_control", {"fin_area_ft2": 0.0})
@@ -252,7 +257,7 @@ def test_unstabilisable_design_is_refused():
 def test_python_control_objects_are_handed_out():
     d = ride_control.design()
     assert d.controller.ninputs == 2 and d.controller.noutputs == 1
-    assert list(d.controller.input_labels) == list(rc.MEASUREMENTS)
+    assert list(d.controller.input_labels) == list(MEASUREMENTS)
     plant = d.plant.statespace()
-    assert plant.ninputs == 1 + 5 and set(rc.OUTPUTS) <= set(plant.output_labels)
+    assert plant.ninputs == 1 + 5 and set(OUTPUTS) <= set(plant.output_labels)
     assert d.loop().ninputs == d.loop().noutputs == 1

@@ -1,7 +1,7 @@
 """The non-linear model of ch. II in irregular seas, beside the linear prediction (our extension).
 
 The same random-phase realisation as ``irregular_seas`` (the reference sea and heading, the same seed),
-scaled to each of ``nl_hs_ft`` at the same T_p, runs the non-linear model (``seaway.nonlinear_run``,
+scaled to each of ``nl_hs_ft`` at the same T_p, runs the non-linear model (``irregular_runs.nonlinear_run``,
 ``forces.derivative`` with the wave inside the cushion and every load on the relative immersion, the
 "relative" forcing) for the chapter's craft (the listing-3 fin by default) and the thesis's craft (no
 fin).  Each run is reduced to its RMS pitch and the fraction of time its bow seal is clear of the local
@@ -19,9 +19,11 @@ import numpy as np
 import xarray as xr
 
 from xr3model.frequency import irregular
-from xr3model.sea import seaway, spectra
+from xr3model.sea import seaway, spectra, waves
+from xr3model.timedomain import irregular_runs
 from xr3model.model.linear import linearize
 from xr3model.params import CraftParams
+from xr3model.ridecontrol.plant import TRIAL_SEA
 from xr3model.study.settings import setting
 from xr3model.study.registry import finish
 from xr3model.model.trim import trim
@@ -33,9 +35,10 @@ from xr3model.study.chapters.seas import SeaSettings
 class Settings(SeaSettings):
     heading_deg: float = setting(180.0, "degree", "heading: 0 following, 90 cross, 180 ahead", lo=0.0, hi=180.0)
     hull_wavenumber: str = setting("projected", "", "along-hull wave number: projected -k cos(heading), or the "
-                                   "thesis's k at every heading", choices=("projected", "thesis"))
-    nl_hs_ft: list = setting([0.1875, 0.375, 0.75], "ft", "sea states H_s (at the chapter's T_p)", lo=0.0, hi=30.0,
-                             lo_open=True, increasing=True)
+                                   "thesis's k at every heading", choices=waves.HULL_WAVENUMBERS)
+    #: half, once and twice the trial's H_s
+    nl_hs_ft: list = setting([TRIAL_SEA.hs_ft / 2, TRIAL_SEA.hs_ft, 2 * TRIAL_SEA.hs_ft], "ft",
+                             "sea states H_s (at the chapter's T_p)", lo=0.0, hi=30.0, lo_open=True, increasing=True)
     sim_components: int = setting(150, "1", "regular waves in a simulated sea", lo=10, hi=5000, integer=True)
     sim_settle_s: float = setting(16.0, "s", "start of each run discarded (the sea is ramped in over its first half)",
                                   lo=0.0, hi=3600.0)
@@ -85,15 +88,15 @@ def run(p: CraftParams, s: Settings) -> xr.Dataset:
         pitch_real = {m.name: m for m in lm.modes()}["pitch"].eigenvalue.real
         stable = bool(np.all(lm.eigenvalues().real < 0))
         sea = seaway.realise(s.spectrum, s.hs_ft, s.tp_s, s.jonswap_gamma, s.heading_deg, seed=s.seed,
-                             n_components=s.sim_components, hull_wavenumber=s.hull_wavenumber, forcing="relative",
+                             n_components=s.sim_components, hull_wavenumber=s.hull_wavenumber, wave_forcing="relative",
                              ramp_s=s.sim_settle_s / 2, scales=scales, band=(0.5, 3.0))
-        sim = seaway.nonlinear_run(pc, op, sea, s.sim_settle_s + s.nl_duration_s, dt_s=s.nl_dt_s)
+        sim = irregular_runs.nonlinear_run(pc, op, sea, s.sim_settle_s + s.nl_duration_s, dt_s=s.nl_dt_s)
         keep = sim["time_s"] >= s.sim_settle_s
         theta[i], bow[i] = np.degrees(sim["theta_rad"].T), sim["bow_immersion_ft"].T
         if stable:
             single = [seaway.IrregularSea(sea.omega_i, sea.amplitude_ft[:, n], sea.phase_rad[:, n], sea.heading_deg,
                                           sea.hull_wavenumber, "relative", sea.ramp_s) for n in range(len(scales))]
-            lin = seaway.linear_run(lm, [(sv, "relative") for sv in single], s.sim_settle_s + s.nl_duration_s,
+            lin = irregular_runs.linear_run(lm, [(sv, "relative") for sv in single], s.sim_settle_s + s.nl_duration_s,
                                     dt_s=s.nl_dt_s)
         tf = irregular.transfer_functions(pc, wi, pc.speed_kts, s.heading_deg, hull_wavenumber=s.hull_wavenumber,
                                           wave_forcings=("relative",)).isel(forcing=0, heading_deg=0, speed_kts=0)

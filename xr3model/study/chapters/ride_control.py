@@ -2,7 +2,8 @@
 movable, scheduled over speed, its margins, the claim "less than ten percent of the open loop" tested in
 irregular seas, and the controller closed around the non-linear model of ch. II.
 
-The physics and the control design are in ``xr3model.ridecontrol.lqg``; this module chooses the settings,
+The physics and the control design are in ``xr3model.ridecontrol`` (its modules: ``plant``, ``estimator``,
+``design``, ``performance``, ``digital``, ``schedule``, ``runs``); this module chooses the settings,
 runs the schedule and gathers the dataset.  :func:`design` and :func:`schedule` hand out the
 python-control objects for a control engineer to take further.
 
@@ -32,8 +33,15 @@ import xarray as xr
 
 import control
 
-from xr3model.model import contact
-from xr3model.ridecontrol import lqg as rc
+from xr3model.ridecontrol.plant import (MEASUREMENTS, OUTPUTS, STATE, TRIAL_SEA, Actuator, Sea, actuated_plant,
+                                        design_frequencies, wave_inputs)
+from xr3model.ridecontrol.estimator import Sensors
+from xr3model.ridecontrol.design import INPUT_NOISE_RAD2_S, Design, Weights, design as lqg_design, design_states
+from xr3model.ridecontrol.performance import (closed_loop_matrices, gaussian_exceedance, loop_frequency_response,
+                                              loop_transfer, margins, noise_variance, responses, statistics)
+from xr3model.ridecontrol.digital import digital_loop_frequency_response, sampled_pole_radius, zoh
+from xr3model.ridecontrol.schedule import Schedule, schedule as lqg_schedule
+from xr3model.ridecontrol.runs import closed_loop_runs
 from xr3model.sea import spectra, waves
 from xr3model.model.forces import end_drafts
 from xr3model.model.linear import linearize
@@ -41,12 +49,13 @@ from xr3model.params import CraftParams
 from xr3model.study.settings import StudySettings, setting
 from xr3model.study.registry import finish
 from xr3model.model.trim import trim
-from xr3model.study.chapters.seas import TRIAL_TP_S
 
 #: The listing-3 fin is the actuator, so it is fitted (S = 5 ft²); the passive fin is the open loop.
 CRAFT = {"fin_area_ft2": 5.0}
 LOOPS = ("open", "closed")
 _BIG = 1e12
+#: The package's defaults, the one place each of the settings below takes its value from.
+_WEIGHTS, _SENSORS, _ACTUATOR = Weights(), Sensors(), Actuator()
 
 
 @dataclass(frozen=True)
@@ -60,41 +69,46 @@ class Settings(StudySettings):
                                          lo_open=True)
     check_speed_step_kts: float = setting(0.5, "kt", "speed step of the frozen-speed check", lo=0.0, hi=60.0,
                                           lo_open=True)
-    weight_pitch_acceleration: float = setting(1.0, "s4 rad-2", "LQR weight on the pitch acceleration (with the "
-                                               "wave moment in it)", lo=0.0, hi=_BIG)
-    weight_pitch_rate: float = setting(10.0, "s2 rad-2", "LQR weight on the pitch rate", lo=0.0, hi=_BIG)
-    weight_pitch_angle: float = setting(1000.0, "rad-2", "LQR weight on the pitch angle (keeps the hull's own "
-                                        "stiffness: no platforming)", lo=0.0, hi=_BIG)
-    weight_deflection: float = setting(10.0, "rad-2", "LQR weight on the fin deflection", lo=0.0, hi=_BIG)
-    weight_deflection_rate: float = setting(0.1, "s2 rad-2", "LQR weight on the fin deflection rate (R, must be "
-                                            "positive)", lo=0.0, hi=_BIG, lo_open=True)
-    input_noise_rad2_s: float = setting(1e-7, "rad2 s", "white noise on the fin command in the Kalman filter (fin "
-                                        "lift uncertainty; loop-transfer recovery)", lo=0.0, hi=1.0)
-    gyro_noise_deg_s_rthz: float = setting(0.005, "degree s-1 Hz-0.5", "pitch-rate gyro noise density (MPU-6050 "
-                                           "data sheet)", lo=0.0, hi=10.0, lo_open=True)
-    accel_noise_g_rthz: float = setting(4e-4, "Hz-0.5", "C.G. accelerometer noise density in g (MPU-6050 data "
-                                        "sheet 400 micro-g)", lo=0.0, hi=1.0, lo_open=True)
+    weight_pitch_acceleration: float = setting(_WEIGHTS.pitch_acceleration, "s4 rad-2", "LQR weight on the pitch "
+                                               "acceleration (with the wave moment in it)", lo=0.0, hi=_BIG)
+    weight_pitch_rate: float = setting(_WEIGHTS.pitch_rate, "s2 rad-2", "LQR weight on the pitch rate", lo=0.0,
+                                       hi=_BIG)
+    weight_pitch_angle: float = setting(_WEIGHTS.pitch_angle, "rad-2", "LQR weight on the pitch angle (keeps the "
+                                        "hull's own stiffness: no platforming)", lo=0.0, hi=_BIG)
+    weight_deflection: float = setting(_WEIGHTS.deflection, "rad-2", "LQR weight on the fin deflection", lo=0.0,
+                                       hi=_BIG)
+    weight_deflection_rate: float = setting(_WEIGHTS.deflection_rate, "s2 rad-2", "LQR weight on the fin deflection "
+                                            "rate (R, must be positive)", lo=0.0, hi=_BIG, lo_open=True)
+    input_noise_rad2_s: float = setting(INPUT_NOISE_RAD2_S, "rad2 s", "white noise on the fin command in the Kalman "
+                                        "filter (fin lift uncertainty; loop-transfer recovery)", lo=0.0, hi=1.0)
+    gyro_noise_deg_s_rthz: float = setting(_SENSORS.gyro_noise_deg_s_rthz, "degree s-1 Hz-0.5", "pitch-rate gyro "
+                                           "noise density (MPU-6050 data sheet)", lo=0.0, hi=10.0, lo_open=True)
+    accel_noise_g_rthz: float = setting(_SENSORS.accel_noise_g_rthz, "Hz-0.5", "C.G. accelerometer noise density in "
+                                        "g (MPU-6050 data sheet 400 micro-g)", lo=0.0, hi=1.0, lo_open=True)
     noise_factors: list = setting([0.1, 1.0, 10.0], "1", "sensor-noise scale factors of the sensitivity study",
                                   lo=0.0, hi=1000.0, lo_open=True, increasing=True)
-    actuator_time_constant_s: float = setting(0.05, "s", "fin servo time constant (20 rad/s: a hydraulic fin servo)",
-                                              lo=0.001, hi=10.0)
-    deflection_limit_deg: float = setting(15.0, "degree", "fin deflection limit (a 2 pi lift slope holds to about "
-                                          "stall near 15 degrees)", lo=0.0, hi=90.0, lo_open=True)
-    rate_limit_deg_s: float = setting(30.0, "degree s-1", "fin rate limit (typical of hydraulic fin actuators)",
-                                      lo=0.0, hi=1000.0, lo_open=True)
-    spectrum: str = setting("jonswap", "", "wave spectrum of every sea (the trial's lake: fetch-limited)",
+    actuator_time_constant_s: float = setting(_ACTUATOR.time_constant_s, "s", "fin servo time constant (20 rad/s: "
+                                              "a hydraulic fin servo)", lo=0.001, hi=10.0)
+    deflection_limit_deg: float = setting(_ACTUATOR.deflection_limit_deg, "degree", "fin deflection limit (a 2 pi "
+                                          "lift slope holds to about stall near 15 degrees)", lo=0.0, hi=90.0,
+                                          lo_open=True)
+    rate_limit_deg_s: float = setting(_ACTUATOR.rate_limit_deg_s, "degree s-1", "fin rate limit (typical of "
+                                      "hydraulic fin actuators)", lo=0.0, hi=1000.0, lo_open=True)
+    spectrum: str = setting(TRIAL_SEA.spectrum, "", "wave spectrum of every sea (the trial's lake: fetch-limited)",
                             choices=spectra.SPECTRA)
-    sea_hs_ft: list = setting([0.375, 0.75, 1.07], "ft", "significant heights of the seas: the first is the design "
-                              "sea (the ch. VI trial, waves of 3 to 6 in); 1.07 ft is the fully developed sea of the "
-                              "trial's peak", lo=0.0, hi=30.0, lo_open=True, increasing=True)
-    tp_s: float = setting(TRIAL_TP_S, "s", "spectral peak period of every sea (2 pi / 2.2 rad/s, ch. VI.C.2)", lo=0.0,
-                          hi=30.0, lo_open=True)
-    peak_enhancement: float = setting(3.3, "1", "JONSWAP peak enhancement gamma (ignored by ittc; named apart from the "
-                                      "craft's gamma, the air's ratio of specific heats)", lo=1.0, hi=7.0)
-    heading_deg: float = setting(180.0, "degree", "heading of the seas: 0 following, 180 ahead", lo=0.0, hi=180.0)
+    sea_hs_ft: list = setting([TRIAL_SEA.hs_ft, 0.75, 1.07], "ft", "significant heights of the seas: the first is "
+                              "the design sea (the ch. VI trial, waves of 3 to 6 in); 1.07 ft is the fully developed "
+                              "sea of the trial's peak", lo=0.0, hi=30.0, lo_open=True, increasing=True)
+    tp_s: float = setting(TRIAL_SEA.tp_s, "s", "spectral peak period of every sea (2 pi / 2.2 rad/s, ch. VI.C.2)",
+                          lo=0.0, hi=30.0, lo_open=True)
+    peak_enhancement: float = setting(TRIAL_SEA.gamma, "1", "JONSWAP peak enhancement gamma (ignored by ittc; named "
+                                      "apart from the craft's gamma, the air's ratio of specific heats)", lo=1.0,
+                                      hi=7.0)
+    heading_deg: float = setting(TRIAL_SEA.heading_deg, "degree", "heading of the seas: 0 following, 180 ahead",
+                                 lo=0.0, hi=180.0)
     wave_forcing: str = setting("seals", "", "wave forcing of the linear model (the non-linear model's contact "
-                                "model)", choices=contact.FORCINGS)
-    hull_wavenumber: str = setting("projected", "", "along-hull wave number", choices=("projected", "thesis"))
+                                "model)", choices=waves.NONLINEAR_WAVE_FORCINGS)
+    hull_wavenumber: str = setting("projected", "", "along-hull wave number", choices=waves.HULL_WAVENUMBERS)
     n_frequencies: int = setting(400, "1", "incident frequencies of the statistics", lo=50, hi=100_000, integer=True)
     loop_frequencies: int = setting(300, "1", "frequencies of S and T at the actuator", lo=20, hi=100_000, integer=True)
     nl_seas: list = setting([0, 2], "1", "seas (indices into sea_hs_ft) of the non-linear check", lo=0, hi=100,
@@ -122,26 +136,25 @@ class Settings(StudySettings):
         self.weights().check()
 
     # --- the objects the settings stand for ---------------------------------------------------------------
-    def weights(self) -> rc.Weights:
-        return rc.Weights(self.weight_pitch_acceleration, self.weight_pitch_rate, self.weight_pitch_angle,
+    def weights(self) -> Weights:
+        return Weights(self.weight_pitch_acceleration, self.weight_pitch_rate, self.weight_pitch_angle,
                           self.weight_deflection, self.weight_deflection_rate)
 
-    def sensors(self, factor: float = 1.0) -> rc.Sensors:
-        return rc.Sensors(self.gyro_noise_deg_s_rthz * factor, self.accel_noise_g_rthz * factor)
+    def sensors(self, factor: float = 1.0) -> Sensors:
+        return Sensors(self.gyro_noise_deg_s_rthz * factor, self.accel_noise_g_rthz * factor)
 
-    def actuator(self) -> rc.Actuator:
-        return rc.Actuator(self.actuator_time_constant_s, self.deflection_limit_deg, self.rate_limit_deg_s)
+    def actuator(self) -> Actuator:
+        return Actuator(self.actuator_time_constant_s, self.deflection_limit_deg, self.rate_limit_deg_s)
 
-    def seas(self) -> list[rc.Sea]:
-        return [rc.Sea(h, self.tp_s, self.peak_enhancement, self.spectrum, self.heading_deg) for h in self.sea_hs_ft]
+    def seas(self) -> list[Sea]:
+        return [Sea(h, self.tp_s, self.peak_enhancement, self.spectrum, self.heading_deg) for h in self.sea_hs_ft]
 
     def check_speeds(self) -> np.ndarray:
         return np.arange(self.check_speed_min_kts, self.check_speed_max_kts + self.check_speed_step_kts / 2,
                          self.check_speed_step_kts)
 
     def frequencies(self) -> np.ndarray:
-        wp = 2 * np.pi / self.tp_s
-        return np.geomspace(0.3 * wp, 6.0 * wp, self.n_frequencies)
+        return design_frequencies(self.seas()[0], self.n_frequencies)
 
     def design_kw(self, factor: float = 1.0) -> dict:
         return dict(weights=self.weights(), sensors=self.sensors(factor), actuator=self.actuator(), sea=self.seas()[0],
@@ -150,26 +163,26 @@ class Settings(StudySettings):
 
 
 # --- the python-control objects, for a control engineer -----------------------------------------------------
-def design(p: CraftParams | None = None, settings: Settings | None = None) -> rc.Design:
+def design(p: CraftParams | None = None, settings: Settings | None = None) -> Design:
     """The LQG design at ``p.speed_kts`` (default: the chapter's craft at 20 kts): ``.controller``
     (``control.StateSpace``, gyro and accelerometer in, fin command out), ``.plant.statespace()``,
     ``.closed_loop()``, ``.loop()`` (L at the actuator), the gains ``.matrices.k``, ``.matrices.l``."""
     p = p or CraftParams(**CRAFT)
     s = settings or Settings()
-    return rc.design(p, **s.design_kw())
+    return lqg_design(p, **s.design_kw())
 
 
-def schedule(p: CraftParams | None = None, settings: Settings | None = None) -> rc.Schedule:
+def schedule(p: CraftParams | None = None, settings: Settings | None = None) -> Schedule:
     """The designs at ``settings.design_speeds_kts``; ``.controller(v)`` is the scheduled controller at any
     speed (``control.StateSpace``)."""
     p = p or CraftParams(**CRAFT)
     s = settings or Settings()
-    return rc.schedule(p, s.design_speeds_kts, **s.design_kw())
+    return lqg_schedule(p, s.design_speeds_kts, **s.design_kw())
 
 
 # --- the computation -------------------------------------------------------------------------------------------
-def _designs(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
-    names = rc.design_states(sched.designs[0].wave_filter)
+def _designs(p: CraftParams, s: Settings, sched: Schedule) -> xr.Dataset:
+    names = design_states(sched.designs[0].wave_filter)
     ds = sched.designs
     poles = lambda attr: np.array([np.sort_complex(np.asarray(getattr(d, attr), dtype=complex)) for d in ds])
     out = xr.Dataset(
@@ -180,9 +193,9 @@ def _designs(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
          "filter_omega0_rad_s": (("design_speed_kts", "wave_channel"), np.array([d.wave_filter.omega0 for d in ds])),
          "filter_zeta": (("design_speed_kts", "wave_channel"), np.array([d.wave_filter.zeta for d in ds])),
          "filter_gain": (("design_speed_kts", "wave_channel"), np.array([d.wave_filter.gain for d in ds]))},
-        coords={"design_speed_kts": sched.speeds_kts, "design_state": names, "measurement": list(rc.MEASUREMENTS),
+        coords={"design_speed_kts": sched.speeds_kts, "design_state": names, "measurement": list(MEASUREMENTS),
                 "design_pole": np.arange(len(names)),
-                "wave_channel": [rc.STATE[r] for r in ds[0].wave_filter.rows]})
+                "wave_channel": [STATE[r] for r in ds[0].wave_filter.rows]})
     # responses per unit wave (Bode), at the design sea's grid
     wi = s.frequencies()
     sea0 = s.seas()[0]
@@ -190,11 +203,11 @@ def _designs(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
     w_loop = np.geomspace(0.1, 1000.0, s.loop_frequencies)
     sens, comp, loop = [], [], []
     for d in ds:
-        we, f, eta = rc.wave_inputs(d.plant, wi, sea0, s.wave_forcing, s.hull_wavenumber)
+        we, f, eta = wave_inputs(d.plant, wi, sea0, s.wave_forcing, s.hull_wavenumber)
         k = waves.wavenumber(d.plant.params, wi)
-        ys = [rc.responses(d.plant, m, we, f, eta) for m in (None, d.matrices)]
-        bode_a.append([y[:, rc.OUTPUTS.index("pitch_acceleration")] for y in ys])
-        bode_t.append([y[:, rc.OUTPUTS.index("pitch")] / k for y in ys])
+        ys = [responses(d.plant, m, we, f, eta) for m in (None, d.matrices)]
+        bode_a.append([y[:, OUTPUTS.index("pitch_acceleration")] for y in ys])
+        bode_t.append([y[:, OUTPUTS.index("pitch")] / k for y in ys])
         bode_we.append(we)
         lt = control.frequency_response(d.loop(), w_loop).complex.ravel()
         loop.append(lt); sens.append(1 / (1 + lt)); comp.append(lt / (1 + lt))
@@ -209,17 +222,17 @@ def _designs(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
     ratio = np.empty((len(ds), len(s.noise_factors)))
     for j, factor in enumerate(s.noise_factors):
         for i, v in enumerate(sched.speeds_kts):
-            d = sched.designs[i] if factor == 1.0 else rc.design(p.replace(speed_kts=float(v)), **s.design_kw(factor))
-            so = rc.statistics(d.plant, None, sea0, wave_forcing=s.wave_forcing, hull_wavenumber=s.hull_wavenumber,
+            d = sched.designs[i] if factor == 1.0 else lqg_design(p.replace(speed_kts=float(v)), **s.design_kw(factor))
+            so = statistics(d.plant, None, sea0, wave_forcing=s.wave_forcing, hull_wavenumber=s.hull_wavenumber,
                                omega_i=wi)
-            sc = rc.statistics(d.plant, d.matrices, sea0, d.rn, wave_forcing=s.wave_forcing,
+            sc = statistics(d.plant, d.matrices, sea0, d.rn, wave_forcing=s.wave_forcing,
                                hull_wavenumber=s.hull_wavenumber, omega_i=wi)
             ratio[i, j] = np.sqrt(sc["pitch_acceleration"] / so["pitch_acceleration"])
     out["noise_ratio_pitch_acceleration"] = (("design_speed_kts", "noise_factor"), ratio)
     return out.assign_coords(noise_factor=s.noise_factors)
 
 
-def _frozen(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
+def _frozen(p: CraftParams, s: Settings, sched: Schedule) -> xr.Dataset:
     """The scheduled controller on the fine speed grid: stability, margins and the statistics in every sea."""
     speeds = s.check_speeds()
     seas = s.seas()
@@ -229,38 +242,38 @@ def _frozen(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
              "crossover_rad_s", "sensitivity_peak_db", "comp_sensitivity_peak_db", "digital_pole_radius",
              "digital_stability_margin", "trim_bow_immersion_ft"]
     rows = {n: np.empty(len(speeds)) for n in names}
-    var = np.empty((len(speeds), len(seas), 2, len(rc.OUTPUTS)))
+    var = np.empty((len(speeds), len(seas), 2, len(OUTPUTS)))
     gains = np.empty((len(speeds), sched.designs[0].matrices.k.shape[1]))
     w_loop = np.geomspace(0.1, 1000.0, s.loop_frequencies)
     for i, v in enumerate(speeds):
         pv = p.replace(speed_kts=float(v))
         op = trim(pv)
-        plant = rc.actuated_plant(pv, s.actuator(), linearize(op))
+        plant = actuated_plant(pv, s.actuator(), linearize(op))
         m = sched.at(v)
         gains[i] = m.k[0]
-        a_cl = rc.closed_loop_matrices(plant, m)[0]
+        a_cl = closed_loop_matrices(plant, m)[0]
         rows["ol_max_real"][i] = np.linalg.eigvals(plant.a).real.max()
         rows["cl_max_real"][i] = np.linalg.eigvals(a_cl).real.max()
-        lt = rc.loop_transfer(plant, m)
-        for key, val in rc.margins(lt).items():
+        lt = loop_transfer(plant, m)
+        for key, val in margins(lt).items():
             rows[key][i] = val
-        l_w = rc.loop_frequency_response(plant, m, w_loop)
+        l_w = loop_frequency_response(plant, m, w_loop)
         rows["sensitivity_peak_db"][i] = 20 * np.log10(np.abs(1 / (1 + l_w)).max())
         rows["comp_sensitivity_peak_db"][i] = 20 * np.log10(np.abs(l_w / (1 + l_w)).max())
         c = sched.digital_at(v, s.nl_dt_s)
-        held = rc._zoh(plant.a, plant.b, s.nl_dt_s)
-        rows["digital_pole_radius"][i] = rc.sampled_pole_radius(plant, c, held)
-        l_d = rc.digital_loop_frequency_response(plant, c, w_loop[w_loop < np.pi / s.nl_dt_s], held)
+        held = zoh(plant.a, plant.b, s.nl_dt_s)
+        rows["digital_pole_radius"][i] = sampled_pole_radius(plant, c, held)
+        l_d = digital_loop_frequency_response(plant, c, w_loop[w_loop < np.pi / s.nl_dt_s], held)
         rows["digital_stability_margin"][i] = np.abs(1 + l_d).min()
         rows["trim_bow_immersion_ft"][i] = end_drafts(pv, op.draft_ft, op.theta_rad)[0]
-        we, f, eta = rc.wave_inputs(plant, wi, seas[0], s.wave_forcing, s.hull_wavenumber)
-        noise = rc.noise_variance(plant, m, rn)
+        we, f, eta = wave_inputs(plant, wi, seas[0], s.wave_forcing, s.hull_wavenumber)
+        noise = noise_variance(plant, m, rn)
         for il, mm in enumerate((None, m)):
-            y2 = np.abs(rc.responses(plant, mm, we, f, eta)) ** 2
+            y2 = np.abs(responses(plant, mm, we, f, eta)) ** 2
             for j, sea in enumerate(seas):
                 var[i, j, il] = spectra.moment(wi, y2 * sea.values(wi)[:, None], axis=0) + (noise if mm is not None else 0)
     dims = ("speed_kts", "sea_state", "loop")
-    sd = {name: np.sqrt(var[..., rc.OUTPUTS.index(name)]) for name in rc.OUTPUTS}
+    sd = {name: np.sqrt(var[..., OUTPUTS.index(name)]) for name in OUTPUTS}
     act = s.actuator()
     r0 = rows["trim_bow_immersion_ft"][:, None, None]
     out = xr.Dataset(
@@ -274,8 +287,8 @@ def _frozen(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
          "rms_deflection_rate_deg_s": (dims, np.degrees(sd["deflection_rate"])),
          "rms_bow_immersion_ft": (dims, sd["bow_immersion"]),
          "bow_gap_fraction": (dims, spectra.exceedance_fraction(sd["bow_immersion"] ** 2, r0)),
-         "saturation_fraction": (dims, rc.gaussian_exceedance(sd["deflection"], act.limit_rad)),
-         "rate_saturation_fraction": (dims, rc.gaussian_exceedance(sd["deflection_rate"], act.rate_rad_s))},
+         "saturation_fraction": (dims, gaussian_exceedance(sd["deflection"], act.limit_rad)),
+         "rate_saturation_fraction": (dims, gaussian_exceedance(sd["deflection_rate"], act.rate_rad_s))},
         coords={"speed_kts": speeds, "sea_state": np.arange(len(seas)), "loop": list(LOOPS),
                 "sea_state_hs_ft": ("sea_state", s.sea_hs_ft)})
     out["saturation_fraction"] = out.saturation_fraction.where(out.loop == "closed", 0.0)
@@ -285,11 +298,11 @@ def _frozen(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
     return out
 
 
-def _nonlinear(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
+def _nonlinear(p: CraftParams, s: Settings, sched: Schedule) -> xr.Dataset:
     """The digital controller with its limits around the non-linear and the linear model at p.speed_kts."""
     seas = [s.seas()[i] for i in s.nl_seas]
     m = sched.at(p.speed_kts)
-    runs = rc.closed_loop_runs(p, sched.digital_at(p.speed_kts, s.nl_dt_s), seas, actuator=s.actuator(),
+    runs = closed_loop_runs(p, sched.digital_at(p.speed_kts, s.nl_dt_s), seas, actuator=s.actuator(),
                                sensors=s.sensors(), duration_s=s.nl_duration_s, settle_s=s.nl_settle_s,
                                seed=s.seed, n_components=s.nl_components,
                                wave_forcing=s.wave_forcing, hull_wavenumber=s.hull_wavenumber, keep_s=s.history_s)
@@ -312,28 +325,28 @@ def _nonlinear(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
         coords={"ride_sea": list(s.nl_seas), "model": ["nonlinear", "linear"], "loop": list(LOOPS)})
     # the spectral prediction at this speed (the continuous controller) and the sampling error of a record
     op = trim(p)
-    plant = rc.actuated_plant(p, s.actuator(), linearize(op))
+    plant = actuated_plant(p, s.actuator(), linearize(op))
     wi = s.frequencies()
-    we, f, eta = rc.wave_inputs(plant, wi, seas[0], s.wave_forcing, s.hull_wavenumber)
+    we, f, eta = wave_inputs(plant, wi, seas[0], s.wave_forcing, s.hull_wavenumber)
     rn = s.sensors().intensities()
-    pred = np.empty(shape + (len(rc.OUTPUTS),))
+    pred = np.empty(shape + (len(OUTPUTS),))
     rel = np.empty(shape)
     for il, mm in enumerate((None, m)):
-        y = rc.responses(plant, mm, we, f, eta)
-        noise = rc.noise_variance(plant, mm, rn) if mm is not None else 0.0
+        y = responses(plant, mm, we, f, eta)
+        noise = noise_variance(plant, mm, rn) if mm is not None else 0.0
         for j, sea in enumerate(seas):
             rs = np.abs(y) ** 2 * sea.values(wi)[:, None]
             pred[j, il] = spectra.moment(wi, rs, axis=0) + noise
-            ia = rc.OUTPUTS.index("pitch_acceleration")
+            ia = OUTPUTS.index("pitch_acceleration")
             grid = np.geomspace(np.abs(we).min(), np.abs(we).max(), 2000)
             es = spectra.encounter_spectrum(p, wi, rs[:, ia], p.speed_kts, s.heading_deg, grid)
             sd_ms = spectra.gaussian_sampling_std_of_mean_square(grid, es, s.nl_duration_s)
             rel[j, il] = sd_ms / (2 * pred[j, il, ia])          # of the RMS: half that of the mean square
-    out["ride_pred_rms_pitch_acceleration"] = (("ride_sea", "loop"), np.sqrt(pred[..., rc.OUTPUTS.index("pitch_acceleration")]))
-    out["ride_pred_rms_deflection_deg"] = (("ride_sea", "loop"), np.degrees(np.sqrt(pred[..., rc.OUTPUTS.index("deflection")])))
+    out["ride_pred_rms_pitch_acceleration"] = (("ride_sea", "loop"), np.sqrt(pred[..., OUTPUTS.index("pitch_acceleration")]))
+    out["ride_pred_rms_deflection_deg"] = (("ride_sea", "loop"), np.degrees(np.sqrt(pred[..., OUTPUTS.index("deflection")])))
     r0 = float(end_drafts(p, op.draft_ft, op.theta_rad)[0])
     out["ride_pred_gap_fraction"] = (("ride_sea", "loop"),
-                                spectra.exceedance_fraction(pred[..., rc.OUTPUTS.index("bow_immersion")], r0))
+                                spectra.exceedance_fraction(pred[..., OUTPUTS.index("bow_immersion")], r0))
     out["ride_sampling_rel"] = (("ride_sea", "loop"), rel)
     h = runs.get("history")
     if h is not None and len(h["time_s"]):
@@ -350,7 +363,7 @@ def _nonlinear(p: CraftParams, s: Settings, sched: rc.Schedule) -> xr.Dataset:
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
-    sched = rc.schedule(p, s.design_speeds_kts, **s.design_kw())
+    sched = lqg_schedule(p, s.design_speeds_kts, **s.design_kw())
     ds = xr.merge([_designs(p, s, sched), _frozen(p, s, sched), _nonlinear(p, s, sched)])
     ds["deflection_limit_deg"] = s.deflection_limit_deg
     ds["rate_limit_deg_s"] = s.rate_limit_deg_s

@@ -4,26 +4,24 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
+from xr3model.ridecontrol.plant import TRIAL_SEA
 from xr3model.sea import spectra
 from xr3model.study.settings import StudySettings, setting
-
-#: The sea "peaked near 2.2 rad/sec" of the ch. VI.C.2 trial, as a peak period.
-TRIAL_TP_S = float(round(2 * np.pi / 2.2, 4))
 
 
 @dataclass(frozen=True)
 class SeaSettings(StudySettings):
     """A sea of a spectrum of ``spectra.SPECTRA`` with H_s, T_p and (JONSWAP) γ; checked against the
-    spectrum's validity (``spectra.check_sea``)."""
+    spectrum's validity (``spectra.check_sea``).  The defaults are the ch. VI.C.2 trial's sea,
+    ``ridecontrol.plant.TRIAL_SEA``."""
 
-    spectrum: str = setting("jonswap", "", "wave spectrum", choices=spectra.SPECTRA)
-    hs_ft: float = setting(0.375, "ft", "significant wave height H_s (ch. VI.C.2: waves of 3 to 6 in)", lo=0.0,
-                           hi=30.0, lo_open=True)
-    tp_s: float = setting(TRIAL_TP_S, "s", "spectral peak period T_p (2 pi / 2.2 rad/s, ch. VI.C.2)", lo=0.0, hi=30.0,
-                          lo_open=True)
-    jonswap_gamma: float = setting(3.3, "1", "JONSWAP peak enhancement factor gamma (ignored by ittc)", lo=1.0, hi=7.0)
+    spectrum: str = setting(TRIAL_SEA.spectrum, "", "wave spectrum", choices=spectra.SPECTRA)
+    hs_ft: float = setting(TRIAL_SEA.hs_ft, "ft", "significant wave height H_s (ch. VI.C.2: waves of 3 to 6 in)",
+                           lo=0.0, hi=30.0, lo_open=True)
+    tp_s: float = setting(TRIAL_SEA.tp_s, "s", "spectral peak period T_p (2 pi / 2.2 rad/s, ch. VI.C.2)", lo=0.0,
+                          hi=30.0, lo_open=True)
+    jonswap_gamma: float = setting(TRIAL_SEA.gamma, "1", "JONSWAP peak enhancement factor gamma (ignored by ittc)",
+                                   lo=1.0, hi=7.0)
     seed: int = setting(1977, "1", "seed of the random phases of the simulated seas", lo=0, hi=2**63 - 1,
                         integer=True)
 
