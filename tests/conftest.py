@@ -1,5 +1,6 @@
 import pytest
 
+import golden as golden_data
 from xr3model import CraftParams, linearize
 from xr3model.model.trim import trim
 
@@ -50,7 +51,7 @@ def golden(tmp_path_factory):
     ``results/``, datasets); returns the folder, or None when ``wait`` is False and another worker is
     running the study."""
     from xr3model.pipeline import runner
-    folder, params = _shared(tmp_path_factory) / "golden-run", runner.golden_parameters()
+    folder, params = _shared(tmp_path_factory) / "golden-run", golden_data.parameters()
 
     def run(study, wait=True):
         made = once(tmp_path_factory, f"golden-{study}", wait=wait, make=lambda: runner.run(
@@ -77,7 +78,7 @@ def golden_run(golden):
     passing over those another worker is running (tests/test_studies.py asks for them one at a time from
     the first), then those, then the gathering pages, which read every study's dataset."""
     from xr3model.pipeline import runner
-    studies = [s for s in runner.golden_parameters() if s not in runner.GATHERING]
+    studies = [s for s in golden_data.parameters() if s not in runner.GATHERING]
     busy = [s for s in reversed(studies) if golden(s, wait=False) is None]
     return [golden(s) for s in busy + list(runner.GATHERING)][-1]
 

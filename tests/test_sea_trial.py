@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from scipy import signal, stats
 
+import golden as golden_data
 from xr3model import CraftParams
 from xr3model.sea import seaway
 from xr3model.frequency import trial
@@ -111,9 +112,8 @@ def test_settings_checks():
 def test_same_seed_same_dataset():
     """Bit-identical on re-run with the same seed (the golden parameters); another seed, another sea."""
     import xarray as xr
-    from xr3model.pipeline import runner
     from xr3model.study import registry
-    params = runner.golden_parameters()["sea_trial"]
+    params = golden_data.parameters()["sea_trial"]
     a, b = registry.run("sea_trial", params), registry.run("sea_trial", params)
     xr.testing.assert_identical(a, b)
     c = registry.run("sea_trial", {**params, "seed": 7})

@@ -8,7 +8,9 @@ import nbformat
 import papermill
 import pytest
 
-from xr3model.thesis import checks, statements
+import golden as golden_data
+from xr3model.thesis import statements
+from xr3model.study import claims_table
 from xr3model.study import io, registry
 from xr3model.pipeline import runner
 from xr3model.model.trim import TrimError
@@ -26,27 +28,27 @@ def assert_annotated(ds):
 def executed(golden_run):
     """All studies, in book order, with the parameters of tests/golden/params.json (run once per session:
     conftest.golden_run, which tests/test_book.py builds the book from)."""
-    params = runner.golden_parameters()
+    params = golden_data.parameters()
     assert list(params) == runner.available()                      # every study is exercised
     return golden_run, {name: io.open_dataset(golden_run / "results" / f"{name}.nc")
                         for name in params if (golden_run / "results" / f"{name}.nc").exists()}
 
 
-@pytest.mark.parametrize("study", [s for s in runner.golden_parameters() if s not in runner.GATHERING])
+@pytest.mark.parametrize("study", [s for s in golden_data.parameters() if s not in runner.GATHERING])
 def test_study_matches_its_golden_dataset(golden, study):
     ds = io.open_dataset(golden(study) / "results" / f"{study}.nc")
     assert_annotated(ds)
     assert ds.attrs["param_weight_lbf"] > 0 and ds.attrs["git_commit"] and len(ds.attrs["environment_lock_sha256"]) == 64
     assert ds.attrs["command"].startswith(f"xr3 studies run {study}")
-    runner.compare_golden(ds, io.open_dataset(runner.GOLDEN / f"{study}.nc"), study)
+    golden_data.compare(ds, io.open_dataset(golden_data.FOLDER / f"{study}.nc"), study)
 
 
 def test_golden_comparison_fails_on_a_deliberate_change(golden):
-    stored = io.open_dataset(runner.GOLDEN / "trim_table.nc")
+    stored = io.open_dataset(golden_data.FOLDER / "trim_table.nc")
     changed = io.open_dataset(golden("trim_table") / "results" / "trim_table.nc").copy(deep=True)
     changed["draft_in"] = changed.draft_in * (1 + 1e-5)
     with pytest.raises(AssertionError):
-        runner.compare_golden(changed, stored, "trim_table")
+        golden_data.compare(changed, stored, "trim_table")
 
 
 def test_golden_comparison_holds_each_value_to_its_variables_scale():
@@ -61,23 +63,25 @@ def test_golden_comparison_holds_each_value_to_its_variables_scale():
         ds["x"][i] = float(golden.x[i]) + by
         return ds
 
-    runner.compare_golden(changed(1, 0.5e-7), golden, "trim_table")              # below 1e-7 × 1.29
+    golden_data.compare(changed(1, 0.5e-7), golden, "trim_table")              # below 1e-7 × 1.29
     for i, by in ((1, 3e-7), (0, 4e-7), (2, -5e-7)):
         with pytest.raises(AssertionError, match="trim_table: variable x differs"):
-            runner.compare_golden(changed(i, by), golden, "trim_table")
-    with pytest.raises(AssertionError, match="missing: x"):
-        runner.compare_golden(golden.drop_vars("x"), golden, "trim_table")
+            golden_data.compare(changed(i, by), golden, "trim_table")
+    with pytest.raises(AssertionError, match="only in the golden dataset: x"):
+        golden_data.compare(golden.drop_vars("x"), golden, "trim_table")
+    with pytest.raises(AssertionError, match="only in the run: y"):
+        golden_data.compare(golden.assign(y=("i", [1.0, 2.0, 3.0])), golden, "trim_table")
     with pytest.raises(AssertionError, match="coordinate i differs"):
-        runner.compare_golden(golden.assign_coords(i=[0.5, 1.0, 2.0 + 1e-8]), golden, "trim_table")
+        golden_data.compare(golden.assign_coords(i=[0.5, 1.0, 2.0 + 1e-8]), golden, "trim_table")
     with pytest.raises(AssertionError, match="variable label differs"):
-        runner.compare_golden(golden.assign(label=("i", ["a", "b", "d"])), golden, "trim_table")
+        golden_data.compare(golden.assign(label=("i", ["a", "b", "d"])), golden, "trim_table")
     with pytest.raises(AssertionError, match="has dimensions"):
-        runner.compare_golden(golden.isel(i=[0, 1]), golden, "trim_table")
+        golden_data.compare(golden.isel(i=[0, 1]), golden, "trim_table")
 
 
 def test_reproduced_claims_stay_reproduced(executed):
-    table = checks.evaluate(executed[0] / "results")
-    expected = (runner.GOLDEN / "claims_reproduced.txt").read_text().split()
+    table = claims_table.evaluate(executed[0] / "results")
+    expected = (golden_data.FOLDER / "claims_reproduced.txt").read_text().split()
     assert len(expected) > 40
     lost = [k for k in expected if table.status.get(k) != "reproduced"]
     assert not lost, f"claims no longer reproduced: {lost}"

@@ -19,4 +19,3 @@ STUDIES = ROOT / "studies"
 BOOK = ROOT / "book"
 CHAPTERS = Path(os.environ.get("XR3_CHAPTERS", BOOK / "chapters"))
 RESULTS = Path(os.environ.get("XR3_RESULTS", ROOT / "results"))
-GOLDEN = ROOT / "tests" / "golden"

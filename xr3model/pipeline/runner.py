@@ -18,12 +18,12 @@ import tempfile
 from pathlib import Path
 
 from xr3model.study import registry as _study
-from xr3model.study.registry import GATHERING, ORDER, golden_parameters
+from xr3model.study.registry import GATHERING, ORDER
 
-from xr3model.paths import BOOK, CHAPTERS, GOLDEN, RESULTS, ROOT, STUDIES
+from xr3model.paths import BOOK, CHAPTERS, RESULTS, ROOT, STUDIES
 
-__all__ = ["ORDER", "GATHERING", "BOOK", "CHAPTERS", "GOLDEN", "RESULTS", "ROOT", "STUDIES", "StudyError", "available",
-           "golden_parameters", "parameters", "run", "run_all", "build_book"]
+__all__ = ["ORDER", "GATHERING", "BOOK", "CHAPTERS", "RESULTS", "ROOT", "STUDIES", "StudyError", "available",
+           "parameters", "run", "run_all", "build_book"]
 
 
 class StudyError(RuntimeError):
@@ -305,7 +305,7 @@ def run_all(force: bool = False, log=print, jobs: int = 2) -> list[tuple[str, st
     reused) and a total.  Returns (study, "ran" | "reused", seconds) per study, in book order."""
     import time
     from concurrent.futures import as_completed
-    from xr3model.pipeline.workers import pool
+    from xr3model.study.workers import pool
     start = time.perf_counter()
     done = {}
 
@@ -342,71 +342,6 @@ def run_all(force: bool = False, log=print, jobs: int = 2) -> list[tuple[str, st
     log(f"{'all studies':22s} {ran} ran, {len(done) - ran} reused, {time.perf_counter() - start:.1f} s "
         f"({jobs} at a time)")
     return [(s, *done[s]) for s in available() if s in done]
-
-
-#: Relative tolerance of the golden comparison, of each value and of its variable's RMS magnitude (so that a
-#: value passing through zero, or a residual that is zero but for rounding, is held to the rounding of the
-#: quantities it comes from, not to its own leading digits; a norm-wise floor, as rounding bounds a matrix
-#: computation such as a Kalman gain): 1e-7 where the computation is algebra, Riccati equations and root
-#: finding; 1e-5 for the step response, whose non-linear run is integrated by DOP853 to rtol 1e-10 and whose
-#: error series 2(a − b)/(a + b) between two nearly equal runs amplify the integrator's error by |a|/|a − b|
-#: (10³ for P̄b, more where z̈ passes zero); 1e-4 for the describing-function study, whose simulations
-#: integrate chaotic-looking transients to rtol 1e-8.
-GOLDEN_RTOL = {"time_validation": 1e-5, "describing_function": 1e-4}
-#: Relative tolerance of the golden coordinates: grids and the frequencies computed from eigenvalues.
-GOLDEN_COORD_RTOL = 1e-9
-#: Attributes that change with the checkout, not with the physics.
-VOLATILE_ATTRS = ("git_commit", "environment_lock_sha256", "xr3model_version", "command", "inputs_sha256")
-
-
-def compare_golden(ds, golden, study: str) -> None:
-    """Raise AssertionError unless every data variable and coordinate of ``golden`` is in ``ds`` with the same
-    dimensions and values within the study's tolerance (``GOLDEN_RTOL``, ``GOLDEN_COORD_RTOL``)."""
-    import numpy as np
-    rtol = GOLDEN_RTOL.get(study, 1e-7)
-    missing = sorted(set(golden.variables) - set(ds.variables))
-    if missing:
-        raise AssertionError(f"{study}: variables of the golden dataset missing: {', '.join(missing)}")
-    for v in golden.variables:
-        ours, theirs = ds[v].variable, golden[v].variable
-        coordinate = v in golden.coords
-        tol = GOLDEN_COORD_RTOL if coordinate else rtol
-        what = f"{study}: {'coordinate' if coordinate else 'variable'} {v}"
-        if ours.dims != theirs.dims or ours.shape != theirs.shape:
-            raise AssertionError(f"{what} has dimensions {dict(ours.sizes)}, the golden dataset {dict(theirs.sizes)}")
-        if theirs.dtype.kind in "fciu" and ours.dtype.kind in "fciu":
-            size = np.abs(theirs.values[np.isfinite(theirs.values)])
-            floor = tol * float(np.sqrt(np.mean(size ** 2))) if size.size else 0.0
-            np.testing.assert_allclose(ours.values, theirs.values, rtol=tol, atol=max(floor, 1e-12), equal_nan=True,
-                                       err_msg=f"{what} differs from the golden dataset (rtol {tol:g} of each value "
-                                               f"and of the variable's RMS, {floor:.3g})")
-        else:
-            np.testing.assert_array_equal(ours.values, theirs.values, err_msg=f"{what} differs from the golden dataset")
-
-
-def regenerate_golden(work: Path, studies=None) -> list[Path]:
-    """Run every study (or those named in ``studies``) with the golden parameters in ``work`` and copy
-    their datasets into tests/golden, then the claims' verdicts on the golden datasets
-    (claims_status.csv, claims_reproduced.txt)."""
-    from xr3model.thesis import checks
-    from xr3model.study.io import write_netcdf, open_dataset
-    results = work / "results"
-    written = []
-    golden = golden_parameters()
-    valid = [s for s in golden if s not in GATHERING]
-    unknown = [s for s in studies or () if s not in valid]
-    if unknown:
-        raise StudyError(f"no golden dataset for {unknown[0]!r}: valid are {', '.join(valid)}")
-    chosen = golden if not studies else {s: golden[s] for s in studies}
-    for study, params in chosen.items():
-        run(study, params, output=work / "chapters" / f"{study}.ipynb", results_dir=results)
-    for study in [s for s in chosen if s not in GATHERING]:
-        ds = open_dataset(results / f"{study}.nc")
-        for key in VOLATILE_ATTRS:
-            ds.attrs.pop(key, None)
-        written.append(write_netcdf(ds, GOLDEN / f"{study}.nc"))
-    written += checks.write_golden(checks.evaluate(GOLDEN), GOLDEN)     # the verdicts on the golden datasets
-    return written
 
 
 def build_book(current=()) -> None:

@@ -38,13 +38,6 @@ GATHERING = ("claims", "figure_index")
 RESULTS_DIR_HELP = "where <study>.nc is written (relative to the working folder)"
 
 
-def golden_parameters() -> dict[str, dict]:
-    """Study → the small parameters of the golden datasets and the notebook tests (tests/golden/params.json)."""
-    from xr3model.paths import GOLDEN
-    data = json.loads((GOLDEN / "params.json").read_text())
-    return {k: v for k, v in data.items() if not k.startswith("_")}
-
-
 def chapter(study: str) -> ModuleType:
     """The chapter module of ``study``; ValueError naming the valid ones for an unknown name."""
     if study not in ORDER:
