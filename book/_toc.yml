@@ -35,3 +35,6 @@ parts:
       - file: chapters/claims
       - file: chapters/figure_index
       - file: reading_the_source
+  - caption: Developing
+    chapters:
+      - file: developing

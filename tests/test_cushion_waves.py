@@ -88,7 +88,7 @@ def test_linear_forcing_is_the_derivative_of_the_non_linear_model(model, omega_i
     p = CraftParams(deadrise_bow_deg=89.99999, deadrise_stern_deg=89.99999)
     op = trim(p)
     lm = linearize(op)
-    sea = lambda a: RegularWave(a, omega_i, 180.0, "projected", forcing=model)
+    sea = lambda a: RegularWave(a, omega_i, 180.0, "projected", wave_forcing=model)
     h = 1e-6
     quarter = np.pi / 2 / sea(1.0).omega_e(p)
     fd_sin = (forces.derivative(p, op.state, sea=sea(h), t_s=0.0) - forces.derivative(p, op.state)) / h
@@ -106,7 +106,7 @@ def test_non_linear_uniform_rise_is_the_craft_sinking():
     p = CraftParams()
     x = trim(p).state
     a = 0.05
-    sea = RegularWave(a, 1e-9, 90.0, "projected", forcing="relative")
+    sea = RegularWave(a, 1e-9, 90.0, "projected", wave_forcing="relative")
     t = np.pi / 2 / sea.omega_e(p)
     risen = forces.derivative(p, x, sea=sea, t_s=t)
     sunk = forces.derivative(p, x + np.array([a, 0, 0, 0, 0]))
@@ -118,7 +118,7 @@ def test_wave_pumping_rate():
     (Gamma P_b / V_b) Q_w, Q_w = A_b d(eta_c)/dt the volume flux the surface sweeps."""
     p = CraftParams()
     op = trim(p)
-    sea = RegularWave(0.2, 2.0, 180.0, "projected", forcing="cushion")
+    sea = RegularWave(0.2, 2.0, 180.0, "projected", wave_forcing="cushion")
     we, kx = sea.omega_e(p), sea.kx(p)
     t, h = 0.3, 1e-6
     dp = (forces.pressure(p, op.state, sea, t + h) - forces.pressure(p, op.state, sea, t - h)) / (2 * h)
@@ -133,9 +133,9 @@ def test_seals_default_keeps_the_contact_model():
     """A RegularWave without a forcing is the contact model of before (no cushion, no relative terms)."""
     p = CraftParams()
     sea = RegularWave(0.1, 2.0, 180.0)
-    assert sea.forcing == "seals" and contact.hull_terms(p, sea, 0.4) == (0.0, 0.0, 0.0, 0.0)
+    assert sea.wave_forcing == "seals" and contact.hull_terms(p, sea, 0.4) == (0.0, 0.0, 0.0, 0.0)
     with pytest.raises(ValueError, match="forcing"):
-        RegularWave(0.1, 2.0, 180.0, forcing="plenum")
+        RegularWave(0.1, 2.0, 180.0, wave_forcing="plenum")
 
 
 def test_cushion_waves_close_most_of_the_heave_gap():

@@ -10,6 +10,7 @@ import scipy.stats
 from xr3model import CraftParams, linearize
 from xr3model.frequency import habitability, irregular
 from xr3model.sea import seaway, spectra
+from xr3model.timedomain import irregular_runs
 from xr3model.study import registry
 from xr3model.model.trim import trim
 from xr3model.study.chapters import irregular_seas, seas
@@ -139,7 +140,7 @@ def test_linear_model_in_time_gives_the_spectral_rms(heading):
     p = CraftParams(speed_kts=15.0, fin_area_ft2=5.0)
     lm = linearize(trim(p))
     sea = seaway.realise("jonswap", 0.375, TP, 3.3, heading, seed=11, n_components=150, ramp_s=10.0)
-    run = seaway.linear_run(lm, [(sea, "relative")], 220.0, dt_s=0.04)
+    run = irregular_runs.linear_run(lm, [(sea, "relative")], 220.0, dt_s=0.04)
     keep = run["time_s"] >= 20.0
     tfc = irregular.transfer_functions(p, sea.omega_i, 15.0, heading, wave_forcings=("relative",)).isel(
         forcing=0, heading_deg=0, speed_kts=0)

@@ -1,4 +1,5 @@
-"""The package's folders are layers: a module imports only modules of its own layer or of the layers below.
+"""The package's folders are layers: a module imports only modules of its own layer or of the layers below,
+and no module imports itself back through others (no import cycle).
 
 Every ``import`` statement is read from the AST, at module level and inside functions alike (an import
 hidden in a function runs the wrong way just as much), and resolved to the module it loads.  The test
@@ -89,6 +90,33 @@ def violations(root: Path, package: str) -> list[str]:
     return bad
 
 
+def graph(root: Path, package: str) -> dict[str, set[str]]:
+    """Module → the other modules of the package it imports (not the packages it sits in)."""
+    out = {m: set() for m in modules(root, package)}
+    for a, b, _ in imports(root, package):
+        if b != a and not a.startswith(b + "."):
+            out[a].add(b)
+    return out
+
+
+def cycles(g: dict[str, set[str]]) -> list[list[str]]:
+    """Every elementary cycle found by depth-first search (each reported once per entry point)."""
+    found, state = [], {}
+
+    def visit(node, stack):
+        state[node] = "open"
+        for nxt in sorted(g[node]):
+            if state.get(nxt) == "open":
+                found.append(stack[stack.index(nxt):] + [nxt])
+            elif nxt not in state:
+                visit(nxt, stack + [nxt])
+        state[node] = "done"
+    for node in sorted(g):
+        if node not in state:
+            visit(node, [node])
+    return found
+
+
 def test_the_check_catches_an_upward_import_hidden_in_a_function(tmp_path):
     pkg = tmp_path / "toy"
     (pkg / "model").mkdir(parents=True)
@@ -118,7 +146,25 @@ def test_physics_imports_no_thesis_number(module):
     assert not [b for a, b, _ in imports(PACKAGE, "xr3model") if a == module and b.startswith("xr3model.thesis")]
 
 
-def test_nothing_in_the_package_names_the_tests():
-    named = [str(p.relative_to(PACKAGE)) for p in PACKAGE.rglob("*.py") if '"tests"' in p.read_text()
-             or "'tests'" in p.read_text() or "tests/" in p.read_text()]
-    assert named == []
+def test_nothing_in_the_package_points_into_the_tests():
+    """No string of the package is a path into ``tests/`` (the golden data and its tools live with the tests)."""
+    found = [f"{p.relative_to(PACKAGE)}:{node.lineno}" for p in PACKAGE.rglob("*.py")
+             for node in ast.walk(ast.parse(p.read_text())) if isinstance(node, ast.Constant)
+             and isinstance(node.value, str) and (node.value == "tests" or node.value.startswith("tests/"))]
+    assert found == []
+
+
+def test_the_cycle_finder_finds_a_cycle_hidden_in_a_function(tmp_path):
+    pkg = tmp_path / "pkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    (pkg / "a.py").write_text("from . import b\n")
+    (pkg / "b.py").write_text("def f():\n    from .c import g\n")
+    (pkg / "c.py").write_text("from pkg import a\n")
+    assert cycles(graph(pkg, "pkg")) == [["pkg.a", "pkg.b", "pkg.c", "pkg.a"]]
+
+
+def test_no_import_cycle_inside_the_package():
+    g = graph(PACKAGE, "xr3model")
+    assert "xr3model.frequency.forcing" in g["xr3model.frequency.response"]        # the graph sees the imports
+    assert not cycles(g), cycles(g)

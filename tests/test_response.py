@@ -10,7 +10,8 @@ from xr3model.frequency import forcing
 from xr3model.model.trim import trim
 from xr3model.sea import waves
 from xr3model.series import local_extrema
-from xr3model.frequency.response import db, fig16_system, frequency_response, phase_deg
+from xr3model.frequency.response import fig16_system, frequency_response, phase_deg
+from xr3model.series import db
 
 
 @pytest.fixture(scope="module")
@@ -127,7 +128,7 @@ def test_phase_is_unwrapped_against_the_closed_form():
 
 
 def test_sparse_unwrap_is_numpy_unwrap_value_for_value():
-    from xr3model.frequency.response import _db, _phase_deg, _unwrap
+    from xr3model.frequency.response import _phase_deg, _unwrap
     rng = np.random.default_rng(7)
     steps = rng.normal(0.0, 1.2, size=(3, 4, 2000))                 # many steps beyond pi, both signs
     steps[0, 0, 10] = np.pi                                          # the ambiguous boundary, exactly
@@ -136,7 +137,7 @@ def test_sparse_unwrap_is_numpy_unwrap_value_for_value():
     assert np.array_equal(_unwrap(phase), np.unwrap(phase, axis=-1))
     x = rng.normal(size=(2, 3, 50)) + 1j * rng.normal(size=(2, 3, 50))
     assert np.array_equal(_phase_deg(x), np.degrees(np.unwrap(np.angle(x), axis=-1)))
-    assert np.array_equal(_db(x), 10 * np.log10(np.abs(x)))
+    assert np.array_equal(db(x), 10 * np.log10(np.abs(x))) and np.array_equal(db(x, 20.0), 20 * np.log10(np.abs(x)))
 
 
 def test_rate_and_acceleration_gains_and_phases_are_those_of_their_complex_amplitudes():

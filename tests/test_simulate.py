@@ -9,6 +9,7 @@ from xr3model.thesis import statements
 from xr3model.model.trim import trim
 from xr3model.model.linear import numerical_jacobian
 from xr3model.timedomain.simulate import SERIES, relative_error_pct, step_dataset, weight_step
+from xr3model.study.chapters.time_validation import with_loads_and_motions
 
 
 @pytest.fixture(scope="module")
@@ -89,7 +90,7 @@ def test_dataset_errors_are_the_thesis_definition(run, op):
     value of the two".  Recomputed sample by sample from the runs and the listing's Loads and Motions table
     (thesis.loads_and_motions_step), matched by time rather than through the dataset's merge, so a shift
     of the series by a sample or a swapped model fails."""
-    ds = step_dataset(run)
+    ds = with_loads_and_motions(step_dataset(run))
     t_lm, draft_lm, theta_lm = statements.loads_and_motions_step()
     for model, series in (("linear", run.linear), ("nonlinear", run.nonlinear)):
         for short, name, lm in (("draft", "draft_in", draft_lm), ("theta", "theta_deg", theta_lm)):

@@ -1,6 +1,5 @@
-"""The study layer: generated parameters cells, checked settings, re-runnable provenance, no import cycle."""
+"""The study layer: generated parameters cells, checked settings, re-runnable provenance."""
 
-import ast
 import os
 import shutil
 import subprocess
@@ -16,66 +15,6 @@ from xr3model.pipeline import runner
 from xr3model.params import field_names
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def import_graph(package: Path) -> dict[str, set[str]]:
-    """Module → modules of the same package it imports (module- and function-level, relative or absolute)."""
-    name = package.name
-    mods = {p: ".".join(p.relative_to(package.parent).with_suffix("").parts) for p in package.rglob("*.py")}
-    mods = {p: (m[: -len(".__init__")] if m.endswith(".__init__") else m) for p, m in mods.items()}
-    known = set(mods.values())
-    graph = {m: set() for m in known}
-    for path, mod in mods.items():
-        base = mod.split(".") if path.name == "__init__.py" else mod.split(".")[:-1]
-        for node in ast.walk(ast.parse(path.read_text())):
-            targets = []
-            if isinstance(node, ast.ImportFrom):
-                parts = (base[: len(base) - node.level + 1] if node.level else []) + (node.module.split(".") if node.module else [])
-                targets = [".".join(parts)] + [".".join(parts + [a.name]) for a in node.names]
-            elif isinstance(node, ast.Import):
-                targets = [a.name for a in node.names if a.name.split(".")[0] == name]
-            graph[mod] |= {t for t in targets if t in known and t != mod and not mod.startswith(t + ".")}
-    return graph
-
-
-def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
-    """Every elementary cycle found by depth-first search (each reported once per entry point)."""
-    found, state = [], {}
-
-    def visit(node, stack):
-        state[node] = "open"
-        for nxt in sorted(graph[node]):
-            if state.get(nxt) == "open":
-                found.append(stack[stack.index(nxt):] + [nxt])
-            elif nxt not in state:
-                visit(nxt, stack + [nxt])
-        state[node] = "done"
-    for node in sorted(graph):
-        if node not in state:
-            visit(node, [node])
-    return found
-
-
-def test_cycle_finder_finds_a_cycle_hidden_in_a_function(tmp_path):
-    pkg = tmp_path / "pkg"
-    pkg.mkdir()
-    (pkg / "__init__.py").write_text("")
-    (pkg / "a.py").write_text("from . import b\n")
-    (pkg / "b.py").write_text("def f():\n    from .c import g\n")
-    (pkg / "c.py").write_text("from pkg import a\n")
-    assert cycles(import_graph(pkg)) == [["pkg.a", "pkg.b", "pkg.c", "pkg.a"]]
-
-
-def test_no_import_cycle_inside_the_package():
-    graph = import_graph(ROOT / "xr3model")
-    assert "xr3model.frequency.forcing" in graph["xr3model.model.linear"] or "xr3model.frequency.forcing" in graph["xr3model.frequency.response"]
-    assert not cycles(graph), cycles(graph)
-
-
-def test_lower_layers_do_not_reach_up():
-    graph = import_graph(ROOT / "xr3model")
-    assert "xr3model.nonlinear.gapping" not in graph["xr3model.timedomain.simulate"]           # ch. IV does not need ch. V.E
-    assert not graph["xr3model.sea.waves"] & {"xr3model.model.forces", "xr3model.frequency.forcing", "xr3model.model.contact"}
 
 
 def test_every_parameters_cell_is_what_the_package_generates():
@@ -264,7 +203,7 @@ def test_the_claims_page_without_inputs_says_what_to_do(tmp_path):
 
 _MAIN_JOB = """
 import json, sys
-from xr3model import runner
+from xr3model.pipeline import runner
 runner.available = lambda: ["wavelength_nulls", "bode_following"]
 done = runner.run_all(log=lambda line: None, jobs=int(sys.argv[1]))
 print(json.dumps({name: how for name, how, _ in done}))

@@ -12,7 +12,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
 
-from xr3model.frequency.response import db, phase_deg
+from xr3model.frequency.response import phase_deg
+from xr3model.series import db
 
 #: Width of the book's text column, in inches at the book's 100 px per inch.
 COLUMN = 6.8

@@ -5,7 +5,7 @@
 * ``seal_forcing``: our extension, the wave raising the bow and stern seal contact, linearised with the
   seal algebra of ``forces.seal_sensitivity`` — the thesis's B omits it, the non-linear model has it;
 * ``state_forcing``: the whole wave forcing of the state derivative under one of the
-  :data:`WAVE_FORCINGS`, including the wave inside the cushion (its "wave pumping") and the
+  ``waves.WAVE_FORCINGS``, including the wave inside the cushion (its "wave pumping") and the
   relative-motion model whose long-wave limit is exact (see :func:`state_forcing`).
 
 Complex amplitudes use f(t) = Im(f̂ e^{jω_e t}): a sine has amplitude 1 and a cosine j.
@@ -114,15 +114,6 @@ def predicted_nulls(p: CraftParams, speed_kts, heading_deg) -> xr.Dataset:
     return xr.Dataset(out, coords={"null": np.arange(1, len(heave) + 1), "heading_deg": heading, "speed_kts": speed})
 
 
-#: The wave forcing models, each adding to the one before (see :func:`state_forcing`).
-WAVE_FORCINGS = ("thesis", "seals", "cushion", "relative")
-
-
-def check_wave_forcing(wave_forcing: str) -> None:
-    if wave_forcing not in WAVE_FORCINGS:
-        raise ValueError(f"wave_forcing={wave_forcing!r}: valid are {', '.join(map(repr, WAVE_FORCINGS))}")
-
-
 def pressure_sensitivity(lm) -> np.ndarray:
     """∂ẋ/∂P̄_b at fixed z, θ, M_b: how a change of plenum pressure alone drives the state (the pressure
     force and moment (II-14, II-33), the bow seal's pressure (II-21, II-36), the fan and leak flow
@@ -166,7 +157,7 @@ def relative_loads(lm, kx):
 
 def state_forcing(lm, kx, wave_forcing: str = "thesis"):
     """Complex forcing of the minimal state derivative ẋ = A x + f, per unit wave amplitude, shape
-    ``kx.shape + (5,)``, under one of the :data:`WAVE_FORCINGS`:
+    ``kx.shape + (5,)``, under one of the ``waves.WAVE_FORCINGS``:
 
     * ``"thesis"`` — sidewall buoyancy only (V-10 … V-14), the thesis's B;
     * ``"seals"`` — and the wave raising the bow and stern seal contact (what the non-linear model in
@@ -186,7 +177,7 @@ def state_forcing(lm, kx, wave_forcing: str = "thesis"):
 def forcing_parts(lm, kx, wave_forcing: str = "thesis"):
     """:func:`state_forcing` in parts: (heave force lbf, pitch moment ft lbf, the cushion's forcing of ẋ
     or None), per unit wave amplitude."""
-    check_wave_forcing(wave_forcing)
+    waves.check_wave_forcing(wave_forcing)
     p = lm.op.params
     kx = np.asarray(kx, dtype=float)
     if wave_forcing == "relative":

@@ -5,7 +5,7 @@ extension of ch. V–VII).
 responses a seakeeping assessment needs — heave, pitch, P̄_b, the vertical acceleration at bow, C.G.
 and stern, a(x) = (jω_e)² (z − (x − X_cg) θ) (z and a positive down), and the bow seal's relative
 immersion r = z − (L/2 − X_cg) θ + η(L/2) (the wave at the seal raises it; ``forcing.bow_elevation``)
-— for every wave forcing of ``forcing.WAVE_FORCINGS``.  :func:`statistics` integrates them against a
+— for every wave forcing of ``waves.WAVE_FORCINGS``.  :func:`statistics` integrates them against a
 wave spectrum over ω_i (``spectra.py``): RMS and significant (4σ, double amplitude) values; the
 ISO 2631-1 weighted accelerations with the weighting at the encounter frequency |ω_e|/2π
 (``habitability.py``); and for the bow seal, whose trim immersion r0 is about 0.5 ft, the fraction of
@@ -21,7 +21,7 @@ import xarray as xr
 
 from xr3model.frequency import forcing, habitability
 from xr3model.model import forces
-from xr3model.sea import spectra
+from xr3model.sea import spectra, waves
 from xr3model.params import CraftParams
 from xr3model.frequency.response import amplitudes
 
@@ -34,7 +34,7 @@ def location_x(p: CraftParams) -> dict[str, float]:
 
 
 def transfer_functions(p: CraftParams, omega_i, speed_kts, heading_deg, *, hull_wavenumber: str = "projected",
-                       wave_forcings=forcing.WAVE_FORCINGS) -> xr.Dataset:
+                       wave_forcings=waves.WAVE_FORCINGS) -> xr.Dataset:
     """Complex responses per unit wave amplitude over (forcing, heading_deg, speed_kts, omega_i)
     (module docstring): ``tf_heave`` (ft/ft), ``tf_pitch`` (rad/ft), ``tf_pbbar`` (lbf ft-2 per ft),
     ``tf_accel`` (ft s-2 per ft, with a location axis) and ``tf_bow_immersion`` (ft/ft)."""

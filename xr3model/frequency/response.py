@@ -23,6 +23,7 @@ from xr3model.frequency import forcing
 from xr3model.sea import waves
 from xr3model.model.linear import OUTPUTS, linearize
 from xr3model.params import CraftParams
+from xr3model.series import db
 from xr3model.model.trim import trim
 
 #: Complex response variables of :func:`frequency_response`.
@@ -62,6 +63,21 @@ def _outputs(omega_e, fh, fm, lam, cv, vinv_b, lm, extra=None):
     return q @ cv.T                                   # matmul: a third quicker than the same einsum
 
 
+def _amplitudes(models, we, kx, wave_forcing: str):
+    """z, θ, P̄_b per unit wave amplitude on ``we``'s shape (heading, speed, frequency), for the per-speed
+    ``models`` of :func:`_models` and the hull wave number ``kx`` (broadcast to ``we``'s shape): each speed's
+    linear model asks the forcing layer once for every load of ``wave_forcing`` (``forcing.forcing_parts``)."""
+    shape = we.shape
+    z, theta, pbbar = (np.empty(shape, dtype=complex) for _ in range(3))
+    for j, parts in enumerate(zip(*models)):
+        kx_j = np.broadcast_to(kx, shape)[:, j]
+        fh, fm, extra = forcing.forcing_parts(parts[-1], kx_j, wave_forcing)
+        y = _outputs(we[:, j], np.broadcast_to(fh, kx_j.shape), np.broadcast_to(fm, kx_j.shape), *parts,
+                     extra=None if extra is None else np.broadcast_to(extra, kx_j.shape + (5,)))
+        z[:, j], theta[:, j], pbbar[:, j] = y[..., 0], y[..., 1], y[..., 2]
+    return z, theta, pbbar
+
+
 def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts, heading_deg,
                        hull_wavenumber: str = "thesis", seal_forcing: bool = False,
                        wave_forcing: str | None = None) -> xr.Dataset:
@@ -71,7 +87,7 @@ def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts,
     or ``omega_i`` (any heading; in following seas ω_e is computed and may be negative).  Coordinates:
     both frequencies, wavelength, L/λ and, for ``omega_i``, the encounter branch.  ``seal_forcing``
     adds the wave's action on the seal contact (``forcing.seal_forcing``), which the thesis's B omits
-    and the non-linear model in waves has.  ``wave_forcing`` names any of ``forcing.WAVE_FORCINGS``
+    and the non-linear model in waves has.  ``wave_forcing`` names any of ``waves.WAVE_FORCINGS``
     (``"thesis"``, ``"seals"``, ``"cushion"``: the wave inside the cushion, ``"relative"``); it replaces
     ``seal_forcing`` (True is ``"seals"``).
     """
@@ -80,7 +96,7 @@ def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts,
         wave_forcing = "seals" if seal_forcing else "thesis"
     elif seal_forcing:
         raise ValueError("give seal_forcing or wave_forcing, not both")
-    forcing.check_wave_forcing(wave_forcing)
+    waves.check_wave_forcing(wave_forcing)
     if (omega_e is None) == (omega_i is None):
         raise ValueError("give exactly one of omega_e or omega_i")
     heading = np.atleast_1d(np.asarray(heading_deg, dtype=float))
@@ -103,22 +119,10 @@ def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts,
         wi, we = f, waves.encounter_frequency(p, f, s, h)
     k = waves.wavenumber(p, wi)
     kx = waves.hull_wavenumber_of(p, wi, h, hull_wavenumber)
-    fh, fm = forcing.direct_forcing(p, kx)           # on the shape the wave number varies over
-    z, theta, pbbar = (np.empty(shape, dtype=complex) for _ in range(3))
-    for j, parts in enumerate(zip(*_models(p, speed))):
-        row = lambda a: np.broadcast_to(a, shape)[:, j]
-        if wave_forcing in ("thesis", "seals"):
-            sh, sm = forcing.seal_forcing(parts[-1].op.params, parts[-1].op, row(kx)) if wave_forcing == "seals" \
-                else (0.0, 0.0)
-            y = _outputs(row(we), row(fh) + sh, row(fm) + sm, *parts)
-        else:
-            gh, gm, extra = forcing.forcing_parts(parts[-1], row(kx), wave_forcing)
-            y = _outputs(row(we), np.broadcast_to(gh, row(we).shape), np.broadcast_to(gm, row(we).shape), *parts,
-                         extra=np.broadcast_to(extra, row(we).shape + (5,)))
-        z[:, j], theta[:, j], pbbar[:, j] = y[..., 0], y[..., 1], y[..., 2]
+    z, theta, pbbar = _amplitudes(_models(p, speed), np.broadcast_to(we, shape), kx, wave_forcing)
     data = {"heave": z, "pitch": theta / k, "pbbar": pbbar}
     del theta
-    gain = {name: _db(x) for name, x in data.items()}               # as the thesis plots them (V-3, V-4)
+    gain = {name: db(x) for name, x in data.items()}               # as the thesis plots them (V-3, V-4)
     phase = {name: _phase_deg(x) for name, x in data.items()}
     # rates and accelerations: (jω_e)^n times the displacement, so n·10 log10|ω_e| on its gain and a constant
     # on its phase along every row where ω_e keeps its sign
@@ -143,14 +147,6 @@ def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts,
         ds[f"{name}_db"] = (dims, gain[name])
         ds[f"{name}_phase_deg"] = (dims, phase[name])
     return ds
-
-
-def _db(x: np.ndarray) -> np.ndarray:
-    """10 log10 |x| in one new array (:func:`db` on a numpy array, without temporaries)."""
-    out = np.abs(x)
-    np.log10(out, out=out)
-    out *= 10
-    return out
 
 
 def _unwrap(phase: np.ndarray) -> np.ndarray:
@@ -194,11 +190,6 @@ def encounter_branch(p: CraftParams, omega_i, speed_kts, heading_deg):
     return np.where(following, branch, 0).astype(np.int8)
 
 
-def db(x):
-    """Gain in decibels as the thesis defines it, G = 10 log10 |H| (V-3), H per unit wave height or slope."""
-    return 10 * np.log10(np.abs(x))
-
-
 def phase_deg(x, dim: str):
     """Phase angle (V-4) in degrees, unwrapped along ``dim``."""
     return xr.apply_ufunc(lambda a: np.degrees(np.unwrap(np.angle(a), axis=-1)), x,
@@ -237,7 +228,7 @@ def amplitudes(p: CraftParams, omega_i, speed_kts, heading_deg, *, hull_wavenumb
     if wi.ndim != 1 or not np.all(np.isfinite(wi)) or np.any(wi <= 0):
         raise ValueError("omega_i must be a 1-D array of finite frequencies > 0 rad/s")
     for name in wave_forcings:
-        forcing.check_wave_forcing(name)
+        waves.check_wave_forcing(name)
     shape = (len(heading), len(speed), len(wi))
     h, s, f = heading[:, None, None], speed[None, :, None], wi[None, None, :]
     we = np.broadcast_to(waves.encounter_frequency(p, f, s, h), shape)
@@ -245,11 +236,5 @@ def amplitudes(p: CraftParams, omega_i, speed_kts, heading_deg, *, hull_wavenumb
     models = _models(p, speed)
     out = {"omega_e": we, "models": models[-1]}
     for name in wave_forcings:
-        z, theta, pbbar = (np.empty(shape, dtype=complex) for _ in range(3))
-        for j, parts in enumerate(zip(*models)):
-            fh, fm, extra = forcing.forcing_parts(parts[-1], kx, name)
-            fh, fm = np.broadcast_to(fh, kx.shape), np.broadcast_to(fm, kx.shape)
-            y = _outputs(we[:, j], fh, fm, *parts, extra=extra)
-            z[:, j], theta[:, j], pbbar[:, j] = y[..., 0], y[..., 1], y[..., 2]
-        out[name] = (z, theta, pbbar)
+        out[name] = _amplitudes(models, we, kx[:, None, :], name)
     return out

@@ -49,7 +49,7 @@ class RegularWave:
     heading_deg: float = 180.0
     hull_wavenumber: str = "thesis"
     ramp_s: float = 0.0          # the amplitude grows smoothly from 0 over this time (a gentle start)
-    forcing: str = "seals"       # how the wave acts on the hull: one of FORCINGS (see hull_terms)
+    wave_forcing: str = "seals"  # how the wave acts on the hull: one of waves.NONLINEAR_WAVE_FORCINGS (hull_terms)
     speed_kts: float | None = None
 
     def __post_init__(self):
@@ -61,7 +61,7 @@ class RegularWave:
         waves.check_hull_wavenumber(self.hull_wavenumber)
         if not np.all(np.isfinite(r) & (r >= 0)):
             raise ValueError(f"ramp_s={self.ramp_s!r} must be finite and >= 0 s")
-        check_forcing(self.forcing)
+        waves.check_wave_forcing(self.wave_forcing, waves.NONLINEAR_WAVE_FORCINGS)
         v = np.asarray(0.0 if self.speed_kts is None else self.speed_kts, dtype=float)
         if not np.all(np.isfinite(v) & (v >= 0)):
             raise ValueError(f"speed_kts={self.speed_kts!r} must be finite and >= 0 kt (or None: the craft's)")
@@ -131,17 +131,6 @@ class RegularWave:
         return tuple((phasor * m).imag for m in waves.hull_unit_means(p, self.kx(p)))
 
 
-#: How a sea acts on the hull in the non-linear model (``hull_terms``), each adding to the one before:
-#: "seals", the contact model of this module (sidewall buoyancy over W_s, seal contact, gapping);
-#: "cushion", and the wave inside the cushion; "relative", every load on the relative immersion.
-FORCINGS = ("seals", "cushion", "relative")
-
-
-def check_forcing(forcing: str) -> None:
-    if forcing not in FORCINGS:
-        raise ValueError(f"forcing={forcing!r}: valid are {', '.join(map(repr, FORCINGS))}")
-
-
 def hull_terms(p: CraftParams, sea, t_s):
     """What the sea adds to the hull in the "cushion" and "relative" forcings, ``(cushion, fwd, aft,
     slope)``: the mean wave height over the cushion (ft; it takes A_b times it from the plenum volume,
@@ -149,12 +138,12 @@ def hull_terms(p: CraftParams, sea, t_s):
     slope (rad), which raise the sidewall drafts and turn the planing angle in the "relative" model
     (``forces.loads``).  Zeros in calm water and for the "seals" forcing; a sea gives them by its
     ``hull_means(p, t_s)``."""
-    forcing = "seals" if sea is None else getattr(sea, "forcing", "seals")
-    if forcing == "seals":
+    wave_forcing = "seals" if sea is None else getattr(sea, "wave_forcing", "seals")
+    if wave_forcing == "seals":
         return 0.0, 0.0, 0.0, 0.0
     cushion, fwd, aft, slope = sea.hull_means(p, t_s)
-    return cushion, (fwd if forcing == "relative" else 0.0), (aft if forcing == "relative" else 0.0), \
-        (slope if forcing == "relative" else 0.0)
+    relative = wave_forcing == "relative"
+    return cushion, (fwd if relative else 0.0), (aft if relative else 0.0), (slope if relative else 0.0)
 
 
 def _float_or_array(v):
@@ -216,7 +205,7 @@ def wave_terms(p: CraftParams, draft_ft, theta_rad, sea: RegularWave | None, t_s
     eta = sea.elevation(p, xs, t_s) if sea is not None else np.zeros_like(d)
     wet = d + eta                                # keel immersion below the local surface
     extra = np.maximum(0.0, wet) - np.maximum(0.0, d)
-    if getattr(sea, "forcing", "seals") == "relative":
+    if getattr(sea, "wave_forcing", "seals") == "relative":
         extra = np.zeros_like(extra)             # the hull's own buoyancy sees the wave (forces.loads)
     rgw = p.rho_slug_ft3 * p.g_ft_s2 * p.ws_ft
     force = -rgw * _along_hull(w, extra)                         # (V-11, V-12)

@@ -2,7 +2,7 @@
 
 :func:`sweep` re-trims and re-linearises at every point of a grid over any ``CraftParams`` fields;
 :func:`track` follows the eigenvalues along one swept parameter by continuity and names the
-branches; :func:`operating_table` sets our trim beside the TABLE OF OPERATING PARAMETERS.
+branches; :func:`operating_point` gives the trim and modes of one point (the trim chapter sets it beside the thesis's table).
 """
 
 from __future__ import annotations
@@ -13,7 +13,6 @@ import numpy as np
 import xarray as xr
 from scipy.optimize import linear_sum_assignment
 
-from xr3model.thesis import statements
 from xr3model.model.linear import linearize, name_modes
 from xr3model.params import CraftParams
 from xr3model.model.trim import TrimError, trim
@@ -22,7 +21,7 @@ MODES = ("heave-pressure", "pitch", "real")
 PER_MODE = ("omega_n_rad_s", "zeta", "mode_eigenvalue_real", "mode_eigenvalue_imag")
 
 
-def _point(p: CraftParams, method: str = "root") -> dict:
+def operating_point(p: CraftParams, method: str = "root") -> dict:
     op = trim(p, method)
     lm = linearize(op)
     modes = {m.name: m for m in lm.modes()}
@@ -55,7 +54,7 @@ def sweep(base: CraftParams, **grid) -> xr.Dataset:
     ok = np.zeros(shape, dtype=np.int8)
     for index, p in zip(np.ndindex(*shape), points):
         try:
-            values = _point(p)
+            values = operating_point(p)
         except TrimError:
             continue
         ok[index] = 1
@@ -66,22 +65,6 @@ def sweep(base: CraftParams, **grid) -> xr.Dataset:
             for k, v in out.items()}
     data["trim_ok"] = (dims, ok)
     return xr.Dataset(data, coords={**dict(zip(names, axes)), "mode": list(MODES), "eig": np.arange(5)})
-
-
-def operating_table(p: CraftParams) -> xr.Dataset:
-    """TABLE OF OPERATING PARAMETERS: the thesis's linear system and Loads and Motions columns, ours
-    at the true root and ours by the thesis's own iteration (``trim(method="thesis")``)."""
-    rows = {"thesis_linear": statements.TRIM_TABLE_LINEAR, "thesis_loads_and_motions": statements.TRIM_TABLE_LOADS_AND_MOTIONS}
-    table = {src: {k: c.value for k, c in claims.items()} for src, claims in rows.items()}
-    for src, method in (("ours_root", "root"), ("ours_thesis_iteration", "thesis")):
-        v = _point(p, method)
-        table[src] = dict(pbbar_lbf_ft2=v["pbbar_lbf_ft2"], omega_p_rad_s=v["omega_n_rad_s"][MODES.index("pitch")],
-                          draft_in=v["draft_in"], theta_deg=v["theta_deg"],
-                          residual_force_lbf=v["residual_force_lbf"], residual_moment_ft_lbf=v["residual_moment_ft_lbf"])
-    sources = list(table)
-    keys = ("pbbar_lbf_ft2", "omega_p_rad_s", "draft_in", "theta_deg", "residual_force_lbf", "residual_moment_ft_lbf")
-    return xr.Dataset({k: ("source", [table[s].get(k, np.nan) for s in sources]) for k in keys},
-                      coords={"source": sources})
 
 
 def follow(ev: np.ndarray) -> np.ndarray:

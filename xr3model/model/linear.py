@@ -5,7 +5,7 @@
 5-state form, both also as ``control.StateSpace``.  :func:`numerical_jacobian` differentiates the
 non-linear model (``forces.derivative``) for the cross-check of the analytic coefficients.
 
-What ch. III neglects (each measured in ``tests/test_linear.py`` and the trim chapter):
+What ch. III neglects (each measured by the linear model's tests and in the trim chapter):
 
 * the change of effective sidewall width with draft, ∂W_s/∂L_d = 1/(2 tan δ), in the buoyancy and
   planing forces (III-20, III-21, III-31, III-40, III-41 hold W_s1, W_s2 at their trim values);

@@ -31,7 +31,7 @@ import xarray as xr
 
 from xr3model.study import digest, io, registry
 from xr3model.pipeline import runner
-from xr3model.pipeline.workers import pool as local_workers
+from xr3model.study.workers import pool as local_workers
 
 
 def _is_int(text: str) -> bool:

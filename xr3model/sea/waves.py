@@ -127,3 +127,18 @@ def hull_unit_means(p: CraftParams, kx):
     half = p.length_ft / 2
     return (section_mean(kx, -half, half), section_mean(kx, p.xcg_ft, half),
             section_mean(kx, -half, p.xcg_ft), mean_slope(kx, p.length_ft))
+
+
+#: How a wave acts on the craft, each model adding to the one before: "thesis", the thesis's sidewall
+#: buoyancy of (V-9 … V-14) alone; "seals", and the wave raising the bow and stern seal contact (the
+#: non-linear model's contact model, ``model/contact.py``); "cushion", and the wave inside the cushion (its
+#: volume, "wave pumping"); "relative", every load on the relative immersion (``frequency/forcing.py``
+#: :func:`state_forcing` writes each out).
+WAVE_FORCINGS = ("thesis", "seals", "cushion", "relative")
+#: Those the non-linear model of ch. II runs (``contact.hull_terms``): the thesis's own is a linear formula.
+NONLINEAR_WAVE_FORCINGS = WAVE_FORCINGS[1:]
+
+
+def check_wave_forcing(wave_forcing: str, valid: tuple[str, ...] = WAVE_FORCINGS) -> None:
+    if wave_forcing not in valid:
+        raise ValueError(f"wave_forcing={wave_forcing!r}: valid are {', '.join(map(repr, valid))}")

@@ -18,7 +18,6 @@ from scipy.integrate import solve_ivp
 
 from xr3model.model import contact, forces, plenum
 from xr3model.frequency import forcing
-from xr3model.thesis import statements
 from xr3model.sea import waves
 from xr3model.series import dominant_frequency, wave_lines
 from xr3model.model.linear import LinearModel, linearize
@@ -89,17 +88,12 @@ def relative_error_pct(a, b):
 
 
 def step_dataset(run: StepRun) -> xr.Dataset:
-    """The run as a dataset on (model, time_s), with the Loads and Motions series of the listing and
-    the errors of ch. IV.C (linear and non-linear against Loads and Motions; linear against non-linear)."""
+    """The run as a dataset on (model, time_s), with the error of ch. IV.C between the two models (linear
+    against non-linear); the Loads and Motions series beside them are the thesis's (the time-validation
+    chapter adds them)."""
     models = {"linear": run.linear, "nonlinear": run.nonlinear}
     ds = xr.Dataset({k: (("model", "time_s"), np.array([m[k] for m in models.values()])) for k in SERIES},
                     coords={"model": list(models), "time_s": run.time_s})
-    t_lm, draft_lm, theta_lm = statements.loads_and_motions_step()
-    lm = xr.Dataset({"lm_draft_in": ("time_s", draft_lm), "lm_theta_deg": ("time_s", theta_lm),
-                     "lm_omega_deg_s": ("time_s", np.gradient(theta_lm, t_lm))}, coords={"time_s": t_lm})
-    ds = ds.merge(lm.reindex(time_s=run.time_s, method="nearest", tolerance=1e-9))   # NaN off the 0.05 s grid
-    for short, name in (("draft", "draft_in"), ("theta", "theta_deg"), ("omega", "omega_deg_s")):
-        ds[f"err_lm_{short}_pct"] = relative_error_pct(ds[name], ds[f"lm_{name}"])
     lin, non = ds.sel(model="linear", drop=True), ds.sel(model="nonlinear", drop=True)
     for short, name in zip(("pbbar", "z2dot", "draft", "omega", "theta"), SERIES):
         ds[f"err_nl_{short}_pct"] = relative_error_pct(lin[name], non[name])

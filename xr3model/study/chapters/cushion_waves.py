@@ -1,7 +1,7 @@
 """The wave inside the cushion (our extension of ch. V.C; ch. V.E.1 and VII.B name its absence as the
 likely cause of the 11–15 dB heave gap to Loads and Motions).
 
-For every wave forcing of ``forcing.WAVE_FORCINGS`` — the thesis's sidewall buoyancy, and the seal
+For every wave forcing of ``waves.WAVE_FORCINGS`` — the thesis's sidewall buoyancy, and the seal
 contact, the wave inside the cushion and the relative-motion model added in turn — the ahead-sea
 response of Figs 17, 19, 21, the long-wave limit (heave per unit amplitude and pitch per unit slope as
 ω_i → 0, which must tend to 1), and the median heave and pitch gain over the thesis's forcing in the
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from xr3model.frequency import forcing
+from xr3model.sea import waves
 from xr3model.thesis import statements
 from xr3model.params import CraftParams
 from xr3model.frequency.response import frequency_response
@@ -53,7 +53,7 @@ class Settings(EncounterGrid):
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
-    names = list(forcing.WAVE_FORCINGS)
+    names = list(waves.WAVE_FORCINGS)
     bode = xr.concat([frequency_response(p, omega_e=s.frequencies(), speed_kts=s.speeds_kts, heading_deg=180.0,
                                          wave_forcing=f)[list(KEEP)] for f in names],
                      dim=xr.DataArray(names, dims="forcing", name="forcing"))

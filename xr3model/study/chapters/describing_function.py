@@ -14,7 +14,7 @@ from xr3model.nonlinear import gapping, regular_waves
 from xr3model.params import CraftParams
 from xr3model.study.settings import StudySettings, setting
 from xr3model.study.registry import finish
-from xr3model.pipeline.workers import executor
+from xr3model.study.workers import executor
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,5 @@
 """Irregular seas (our extension of ch. I, V–VII): motions, bow-seal gapping and habitability over speed,
-heading and sea state, with every wave forcing (``forcing.WAVE_FORCINGS``), and the checks by simulation.
+heading and sea state, with every wave forcing (``waves.WAVE_FORCINGS``), and the checks by simulation.
 
 Sections of the dataset:
 
@@ -27,7 +27,8 @@ import numpy as np
 import xarray as xr
 
 from xr3model.frequency import habitability, irregular
-from xr3model.sea import seaway, spectra
+from xr3model.sea import seaway, spectra, waves
+from xr3model.timedomain import irregular_runs
 from xr3model.model.forces import end_drafts
 from xr3model.model.linear import linearize
 from xr3model.params import CraftParams
@@ -49,7 +50,7 @@ class Settings(SeaSettings):
     exposure_h: float = setting(2.0, "h", "exposure for the motion-sickness dose (ISO 2631-1 Annex D)", lo=0.0, hi=24.0,
                                 lo_open=True)
     hull_wavenumber: str = setting("projected", "", "along-hull wave number: projected -k cos(heading), or the "
-                                   "thesis's k at every heading", choices=("projected", "thesis"))
+                                   "thesis's k at every heading", choices=waves.HULL_WAVENUMBERS)
     omega_i_min: float = setting(0.3, "rad s-1", "lowest incident frequency of the moments", lo=0.0, hi=100.0,
                                  lo_open=True)
     omega_i_max: float = setting(12.0, "rad s-1", "highest incident frequency of the moments", lo=0.0, hi=100.0,
@@ -157,7 +158,7 @@ def linear_check(p: CraftParams, s: Settings) -> xr.Dataset:
     seas = {h: seaway.realise(s.spectrum, s.hs_ft, s.tp_s, s.jonswap_gamma, h, seed=s.seed, n_components=s.sim_components,
                               hull_wavenumber=s.hull_wavenumber, ramp_s=s.sim_settle_s / 2) for h in CHECK_HEADINGS}
     cases = [(seas[h], f) for f in CHECK_FORCINGS for h in CHECK_HEADINGS]
-    run = seaway.linear_run(lm, cases, s.sim_settle_s + s.sim_duration_s, dt_s=0.04) if stable else None
+    run = irregular_runs.linear_run(lm, cases, s.sim_settle_s + s.sim_duration_s, dt_s=0.04) if stable else None
     keep = run["time_s"] >= s.sim_settle_s if stable else None
     wi = s.frequencies()
     spec = xr.DataArray(_spectrum(s, wi, s.hs_ft, s.tp_s), dims="omega_i", coords={"omega_i": wi})

@@ -21,8 +21,8 @@ import numpy as np
 import xarray as xr
 from scipy.signal import resample_poly
 
-from xr3model.frequency import forcing, irregular, trial
-from xr3model.sea import seaway, spectra
+from xr3model.frequency import irregular, trial
+from xr3model.sea import seaway, spectra, waves
 from xr3model.nonlinear.regular_waves import exact_model, stable_cycle
 from xr3model.params import CraftParams
 from xr3model.study.settings import setting
@@ -40,8 +40,8 @@ class Settings(SeaSettings):
     headings_deg: list = setting([180.0, 90.0, 0.0], "degree", "runs: into (180), across (90) and with (0) the sea",
                                  lo=0.0, hi=180.0)
     wave_forcing: str = setting("relative", "", "wave forcing of the records' transfer function",
-                                choices=forcing.WAVE_FORCINGS)
-    hull_wavenumber: str = setting("projected", "", "along-hull wave number", choices=("projected", "thesis"))
+                                choices=waves.WAVE_FORCINGS)
+    hull_wavenumber: str = setting("projected", "", "along-hull wave number", choices=waves.HULL_WAVENUMBERS)
     sim_components: int = setting(200, "1", "regular waves in the simulated sea", lo=10, hi=5000, integer=True)
     sample_rate_hz: float = setting(50.0, "Hz", "the analyser's sampling rate (twice its 25 Hz top frequency)",
                                     lo=1.0, hi=10000.0)

@@ -16,7 +16,8 @@ import xarray as xr
 from xr3model.model.eigen import MODES
 from xr3model.params import FPS_PER_KNOT, CraftParams
 from xr3model.study.settings import StudySettings, setting
-from xr3model.timedomain.simulate import step_dataset, weight_step
+from xr3model.thesis import statements
+from xr3model.timedomain.simulate import relative_error_pct, step_dataset, weight_step
 from xr3model.study.registry import finish
 
 
@@ -40,11 +41,23 @@ class Settings(StudySettings):
             raise ValueError(f"dt_s={self.dt_s!r} must not exceed t_end_s={self.t_end_s!r}")
 
 
+def with_loads_and_motions(ds: xr.Dataset) -> xr.Dataset:
+    """The step run ``ds`` (``simulate.step_dataset``) with the Loads and Motions series of the listing
+    and the errors of ch. IV.C of each model against them."""
+    t_lm, draft_lm, theta_lm = statements.loads_and_motions_step()
+    lm = xr.Dataset({"lm_draft_in": ("time_s", draft_lm), "lm_theta_deg": ("time_s", theta_lm),
+                     "lm_omega_deg_s": ("time_s", np.gradient(theta_lm, t_lm))}, coords={"time_s": t_lm})
+    ds = ds.merge(lm.reindex(time_s=ds.time_s.values, method="nearest", tolerance=1e-9))   # NaN off the 0.05 s grid
+    for short, name in (("draft", "draft_in"), ("theta", "theta_deg"), ("omega", "omega_deg_s")):
+        ds[f"err_lm_{short}_pct"] = relative_error_pct(ds[name], ds[f"lm_{name}"])
+    return ds
+
+
 def _trimmed_run(p: CraftParams, s: Settings, trim_method: str) -> xr.Dataset:
     r = weight_step(p, wstep_lbf=s.wstep_lbf, t_end_s=s.t_end_s, dt_s=s.dt_s, trim_method=trim_method)
     modes = {m.name: m.eigenvalue for m in r.model.modes()}
     lam = np.array([modes.get(n, np.nan) for n in MODES], dtype=complex)
-    ds = step_dataset(r).assign(
+    ds = with_loads_and_motions(step_dataset(r)).assign(
         trim_draft_in=r.op.draft_in, trim_theta_deg=r.op.theta_deg, trim_residual_force_lbf=r.op.residual_force_lbf,
         trim_residual_moment_ft_lbf=r.op.residual_moment_ft_lbf,
         mode_eigenvalue_real=("mode", lam.real), mode_eigenvalue_imag=("mode", lam.imag)).assign_coords(mode=list(MODES))

@@ -17,6 +17,7 @@ from xr3model.model.forces import STATE
 from xr3model.model.linear import linearize, numerical_jacobian
 from xr3model.params import FPS_PER_KNOT, CraftParams
 from xr3model.study.settings import StudySettings, setting
+from xr3model.thesis import statements
 from xr3model.study.registry import finish
 from xr3model.model.trim import trim
 
@@ -58,9 +59,25 @@ def jacobians(p: CraftParams) -> xr.Dataset:
 
 def listing_table(p: CraftParams, speed_kts: float = LISTING_SPEED_KTS) -> xr.Dataset:
     """The table's rows at the listing's speed: our true root and the listing's own iteration."""
-    t = eigen.operating_table(p.replace(speed_kts=float(speed_kts))).sel(source=["ours_root", "ours_thesis_iteration"])
+    t = operating_table(p.replace(speed_kts=float(speed_kts))).sel(source=["ours_root", "ours_thesis_iteration"])
     t = t.rename({k: f"listing_table_{k}" for k in TABLE}).rename(source="listing_source")
     return t.assign(listing_speed_ft_s=FPS_PER_KNOT * float(speed_kts))
+
+
+def operating_table(p: CraftParams) -> xr.Dataset:
+    """TABLE OF OPERATING PARAMETERS: the thesis's linear system and Loads and Motions columns, ours
+    at the true root and ours by the thesis's own iteration (``trim(method="thesis")``)."""
+    rows = {"thesis_linear": statements.TRIM_TABLE_LINEAR, "thesis_loads_and_motions": statements.TRIM_TABLE_LOADS_AND_MOTIONS}
+    table = {src: {k: c.value for k, c in claims.items()} for src, claims in rows.items()}
+    for src, method in (("ours_root", "root"), ("ours_thesis_iteration", "thesis")):
+        v = eigen.operating_point(p, method)
+        table[src] = dict(pbbar_lbf_ft2=v["pbbar_lbf_ft2"], omega_p_rad_s=v["omega_n_rad_s"][eigen.MODES.index("pitch")],
+                          draft_in=v["draft_in"], theta_deg=v["theta_deg"],
+                          residual_force_lbf=v["residual_force_lbf"], residual_moment_ft_lbf=v["residual_moment_ft_lbf"])
+    sources = list(table)
+    keys = ("pbbar_lbf_ft2", "omega_p_rad_s", "draft_in", "theta_deg", "residual_force_lbf", "residual_moment_ft_lbf")
+    return xr.Dataset({k: ("source", [table[s].get(k, np.nan) for s in sources]) for k in keys},
+                      coords={"source": sources})
 
 
 def fig4_eigenvalues(p: CraftParams) -> xr.Dataset:
@@ -70,7 +87,7 @@ def fig4_eigenvalues(p: CraftParams) -> xr.Dataset:
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
-    table = eigen.operating_table(p).rename({k: f"table_{k}" for k in TABLE})
+    table = operating_table(p).rename({k: f"table_{k}" for k in TABLE})
     weights = np.unique(np.append(np.asarray(s.sweep_weights_lbf, dtype=float), p.weight_lbf))
     grid = eigen.sweep(p, speed_kts=s.speeds(), weight_lbf=weights)
     return finish(xr.merge([table, listing_table(p, s.listing_speed_kts), fig4_eigenvalues(p), jacobians(p), grid]),
