@@ -350,3 +350,18 @@ def test_every_claim_that_differs_has_a_sensitivity():
         t = _table(study)
         assert (t.sensitivity[t.status == "differs"] != "").all()
         assert (t.sensitivity[t.status != "differs"] == "").all()
+
+
+def test_the_sensitivity_rerun_reproduces_the_stored_table_for_the_trim_chapter():
+    """study.sensitivity re-run for one chapter at the golden parameters gives the statuses the stored
+    table (xr3model/data/claims_sensitivity.csv, written by the code before the checks were split) holds."""
+    from io import StringIO
+    from importlib import resources
+    from xr3model.study import sensitivity
+    fresh = sensitivity.sensitivity(golden_data.parameters(), studies=("trim_table",))
+    stored = pd.read_csv(StringIO(resources.files("xr3model").joinpath(checks.SENSITIVITY_FILE).read_text()))
+    stored = stored[stored.key.isin(set(fresh.key))]
+    on = ["reading", "alternative", "key"]
+    both = fresh.merge(stored, on=on, suffixes=("", "_stored"))
+    assert len(both) == len(fresh) == len(stored) > 20
+    assert (both.status == both.status_stored).all()

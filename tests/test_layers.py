@@ -9,6 +9,7 @@ shows first, on a synthetic package written to a scratch folder, that it catches
 from __future__ import annotations
 
 import ast
+import importlib
 from pathlib import Path
 
 import pytest
@@ -168,3 +169,9 @@ def test_no_import_cycle_inside_the_package():
     g = graph(PACKAGE, "xr3model")
     assert "xr3model.frequency.forcing" in g["xr3model.frequency.response"]        # the graph sees the imports
     assert not cycles(g), cycles(g)
+
+
+@pytest.mark.parametrize("module", sorted(m for m in modules(PACKAGE, "xr3model")))
+def test_every_module_imports(module):
+    """A module no test reaches still loads (a name it imports from another module exists there)."""
+    importlib.import_module(module)

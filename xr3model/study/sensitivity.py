@@ -12,7 +12,6 @@ import numpy as np
 import pandas as pd
 
 from xr3model.study import registry
-from xr3model.study.claims_table import _derived
 from xr3model.thesis import checks
 from xr3model.thesis.evaluate import evaluate_check
 from xr3model.thesis.readings import CHOSEN, alternatives
@@ -34,7 +33,7 @@ def sensitivity(params: dict[str, dict], studies: tuple[str, ...] | None = None)
             values = {**params.get(s, {}), **craft, **per_study.get(s, {})}
             chosen = [c for c in checks.CHECKS if c.study == s]
             try:
-                ds = _derived(registry.run(s, values), s)
+                ds = registry.run(s, values)
             except Exception:                     # an alternative without an equilibrium, say
                 tables.append(pd.DataFrame({"status": "not found", "ours": np.nan}, index=[c.key for c in chosen]))
                 continue
