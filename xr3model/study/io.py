@@ -286,7 +286,7 @@ ATTRS: dict[str, tuple[str, str]] = {
     "raw_resolution_rad_s": ("frequency resolution of the thesis's 1024-sample FFT", "rad s-1"),
     "peak": ("peak of the thesis's observed pitch-rate double peak", ""),
     "thesis_double_peak_rad_s": ("the thesis's observed pitch-rate peaks (ch. VI.C.2.a)", "rad s-1"),
-    # ride control (chapters/ride_control.py, ridecontrol.py)
+    # ride control (study/chapters/ride_control.py, ridecontrol/)
     "design_speed_kts": ("speed of a stored LQG design", "kt"),
     "design_state": ("state of the design model (plant, fin servo, wave filters)", ""),
     "measurement": ("sensor: pitch-rate gyro or C.G. vertical accelerometer", ""),
