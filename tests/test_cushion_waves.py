@@ -62,9 +62,9 @@ def test_uniform_rise_is_the_craft_sinking(lm):
     """Relative forcing of a uniform rise of the water (k_x = 0) is exactly the z column of A, and of a tilt
     eta = x (the k_x derivative) exactly X_cg times the z column less the theta column."""
     p = lm.op.params
-    assert np.allclose(forcing.state_forcing(lm, 0.0, "relative").real, lm.a[:, Z], rtol=1e-12, atol=1e-9)
+    assert np.allclose(forcing.state_forcing(lm, 0.0, "relative", omega_i=0.0).real, lm.a[:, Z], rtol=1e-12, atol=1e-9)
     e = 1e-6
-    tilt = (forcing.state_forcing(lm, e, "relative") - forcing.state_forcing(lm, -e, "relative")) / (2j * e)
+    tilt = (forcing.state_forcing(lm, e, "relative", omega_i=0.0) - forcing.state_forcing(lm, -e, "relative", omega_i=0.0)) / (2j * e)
     assert np.allclose(tilt.real, p.xcg_ft * lm.a[:, Z] - lm.a[:, THETA], rtol=1e-7, atol=1e-6)
 
 
@@ -79,13 +79,14 @@ def test_cushion_forcing_is_the_pressure_part_of_the_z_column(lm):
     assert lm.coeff.dpbz == pytest.approx(p.gamma * (op.pbbar_lbf_ft2 + p.pa_lbf_ft2) * p.ab_ft2 / op.vb_ft3, rel=1e-10)
 
 
+@pytest.mark.parametrize("fin_ft2", [0.0, 5.0])
 @pytest.mark.parametrize("model", ["seals", "cushion", "relative"])
 @pytest.mark.parametrize("omega_i", [0.6, 1.5, 2.5])
-def test_linear_forcing_is_the_derivative_of_the_non_linear_model(model, omega_i):
+def test_linear_forcing_is_the_derivative_of_the_non_linear_model(model, omega_i, fin_ft2):
     """forcing.state_forcing against finite differences of forces.derivative in the wave amplitude, at t = 0
     (sine part) and a quarter period (cosine part).  Vertical sidewalls remove ch. III's neglected
     dW_s/dL_d, so what is left is quadrature (81 stations for the thesis's buoyancy) and the step."""
-    p = CraftParams(deadrise_bow_deg=89.99999, deadrise_stern_deg=89.99999)
+    p = CraftParams(deadrise_bow_deg=89.99999, deadrise_stern_deg=89.99999, fin_area_ft2=fin_ft2)
     op = trim(p)
     lm = linearize(op)
     sea = lambda a: RegularWave(a, omega_i, 180.0, "projected", wave_forcing=model)
@@ -93,7 +94,7 @@ def test_linear_forcing_is_the_derivative_of_the_non_linear_model(model, omega_i
     quarter = np.pi / 2 / sea(1.0).omega_e(p)
     fd_sin = (forces.derivative(p, op.state, sea=sea(h), t_s=0.0) - forces.derivative(p, op.state)) / h
     fd_cos = (forces.derivative(p, op.state, sea=sea(h), t_s=quarter) - forces.derivative(p, op.state)) / h
-    f = forcing.state_forcing(lm, sea(1.0).kx(p), model)
+    f = forcing.state_forcing(lm, sea(1.0).kx(p), model, omega_i=omega_i)
     tol = 5e-4 if model != "relative" else 2e-5
     for fd, exact in ((fd_sin, f.imag), (fd_cos, f.real)):
         scale = np.maximum(np.abs(f)[ROWS], 1e-3)
@@ -147,3 +148,57 @@ def test_cushion_waves_close_most_of_the_heave_gap():
     wet = frequency_response(p, omega_e=w, speed_kts=[10.0, 20.0], heading_deg=180.0, wave_forcing="cushion")
     gain = np.median((wet.heave_db - base.heave_db).values[0], axis=-1)
     assert np.all((gain > 10.0) & (gain < 15.0))
+
+
+# --- the long-wave limit and the plenum pressure (irregular-seas corrections) ------------------------------
+@pytest.mark.parametrize("fin_ft2", [0.0, 5.0])
+@pytest.mark.parametrize("heading", [180.0, 0.0])
+def test_relative_forcing_rides_a_long_wave_with_or_without_the_fin(fin_ft2, heading):
+    """At ω_i 0.005 rad/s (a 2.5 km wave) the craft under relative forcing rides the surface: heave per unit
+    amplitude and pitch per unit slope within 1 % of 1, at 15 kts ahead and following (the fin's incidence must
+    see the water's orbital velocity, or pitch per unit slope grows like 1/ω: 145 at this frequency)."""
+    ds = frequency_response(CraftParams(fin_area_ft2=fin_ft2, speed_kts=15.0), omega_i=[0.005], speed_kts=15.0,
+                            heading_deg=heading, wave_forcing="relative", hull_wavenumber="projected")
+    assert abs(ds.heave.values.item()) == pytest.approx(1.0, abs=0.01)
+    assert abs(ds.pitch.values.item()) == pytest.approx(1.0, abs=0.01)
+
+
+@pytest.mark.parametrize("model", ["cushion", "relative"])
+@pytest.mark.parametrize("omega_i", [1.2, 2.2, 3.0])
+def test_linear_plenum_pressure_is_the_non_linear_models(model, omega_i):
+    """The frequency-domain P̄_b of a 0.01 ft wave (C x plus the wave's own volume term, D_pbz η̄_c) against the
+    first harmonic of the non-linear model's pressure in that wave, 15 kts ahead with the 5 ft² fin (pitch
+    stable): within 2 %.  Vertical sidewalls remove what ch. III's linearisation neglects (dW_s/dL_d), so the
+    difference left is the pressure algebra's.  Without the volume term the transfer function is tens of times
+    too large."""
+    from xr3model.series import harmonics
+    from xr3model.timedomain.simulate import wave_run
+    p = CraftParams(fin_area_ft2=5.0, speed_kts=15.0, deadrise_bow_deg=89.99999, deadrise_stern_deg=89.99999)
+    assert np.all(np.linalg.eigvals(linearize(trim(p)).a).real < 0)
+    a = 0.01
+    run = wave_run(p, RegularWave(a, omega_i, 180.0, "projected", wave_forcing=model), settle_periods=16,
+                   analysis_periods=8, samples_per_period=32, ramp_periods=4)
+    _, lines, _ = harmonics(run.time_s[run.window], run.pbbar_lbf_ft2[run.window], run.omega_e)
+    ds = frequency_response(p, omega_i=[omega_i], speed_kts=15.0, heading_deg=180.0, wave_forcing=model,
+                            hull_wavenumber="projected")
+    linear = a * complex(ds.pbbar.values.item())
+    assert abs(lines[1.0] - linear) < 0.02 * abs(linear), (lines[1.0], linear)
+
+
+def test_frequency_domain_pressure_is_the_linear_time_domain_runs():
+    """The same P̄_b transfer function against the linear model integrated in time in a one-component sea
+    (``irregular_runs.linear_run``, RK4 at 0.01 s), relative forcing with the fin: within 1 %."""
+    from xr3model.series import harmonics
+    from xr3model.sea.seaway import IrregularSea
+    from xr3model.timedomain.irregular_runs import linear_run
+    p = CraftParams(fin_area_ft2=5.0, speed_kts=15.0)
+    lm = linearize(trim(p))
+    sea = IrregularSea(np.array([2.2]), np.array([0.01]), np.array([0.0]), 180.0, "projected", "relative", ramp_s=10.0)
+    run = linear_run(lm, [(sea, "relative")], 120.0, dt_s=0.01)
+    keep = run["time_s"] > 60.0
+    we = float(sea.omega_e(p)[0])
+    _, lines, _ = harmonics(run["time_s"][keep], run["pbbar_lbf_ft2"][keep, 0], we)
+    ds = frequency_response(p, omega_i=[2.2], speed_kts=15.0, heading_deg=180.0, wave_forcing="relative",
+                            hull_wavenumber="projected")
+    linear = 0.01 * complex(ds.pbbar.values.item())
+    assert abs(lines[1.0] - linear) < 0.01 * abs(linear), (lines[1.0], linear)

@@ -6,7 +6,11 @@
   seal algebra of ``forces.seal_sensitivity`` — the thesis's B omits it, the non-linear model has it;
 * ``state_forcing``: the whole wave forcing of the state derivative under one of the
   ``waves.WAVE_FORCINGS``, including the wave inside the cushion (its "wave pumping") and the
-  relative-motion model whose long-wave limit is exact (see :func:`state_forcing`).
+  relative-motion model whose long-wave limit is exact (see :func:`state_forcing`);
+* ``fin_forcing``: the control fin's lift on the water's orbital velocity, in every forcing (not in the
+  thesis, whose craft has no fin);
+* ``pressure_feedthrough``: the plenum pressure's direct response to the wave inside the cushion, which
+  every pressure output adds to C x.
 
 Complex amplitudes use f(t) = Im(f̂ e^{jω_e t}): a sine has amplitude 1 and a cosine j.
 """
@@ -17,7 +21,7 @@ import numpy as np
 import xarray as xr
 from scipy.optimize import brentq
 
-from xr3model.model import forces
+from xr3model.model import contact, forces
 from xr3model.sea import waves
 from xr3model.params import CraftParams
 
@@ -89,16 +93,6 @@ def bow_elevation(p: CraftParams, kx):
     return np.exp(1j * np.asarray(kx) * p.length_ft / 2)
 
 
-def wave_loads(p: CraftParams, op, sea):
-    """Complex (heave force lbf, pitch moment ft lbf) amplitudes of a regular wave ``sea``
-    (``contact.RegularWave``) on the craft at ``op``: buoyancy and seal contact, as the non-linear
-    model in waves has them."""
-    kx = sea.kx(p)
-    fh, fm = direct_forcing(p, kx)
-    sh, sm = seal_forcing(p, op, kx)
-    return np.array([fh + sh, fm + sm]) * sea.amplitude_ft
-
-
 def predicted_nulls(p: CraftParams, speed_kts, heading_deg) -> xr.Dataset:
     """The heave and pitch nulls of the hull integrals (V-15, V-16) as incident frequencies, wavelength
     ratios L/λ and, carried by (V-8), encounter frequencies at each heading and speed."""
@@ -155,7 +149,7 @@ def relative_loads(lm, kx):
     return heave, pitch
 
 
-def state_forcing(lm, kx, wave_forcing: str = "thesis"):
+def state_forcing(lm, kx, wave_forcing: str = "thesis", *, omega_i):
     """Complex forcing of the minimal state derivative ẋ = A x + f, per unit wave amplitude, shape
     ``kx.shape + (5,)``, under one of the ``waves.WAVE_FORCINGS``:
 
@@ -168,13 +162,16 @@ def state_forcing(lm, kx, wave_forcing: str = "thesis"):
       sinking, and a tilt exactly a pitch, so heave per unit amplitude and pitch per unit slope tend
       to 1 as ω → 0 (the thesis's buoyancy uses the width W_s over the whole hull where the hull's own
       stiffness has W_s1 forward and W_s2 aft, and pushes the hull with no moment balance).
+
+    In every forcing a craft with a control fin adds :func:`fin_forcing`.  ``omega_i``: the incident
+    frequencies of the components, of ``kx``'s shape (the fin's orbital velocity needs them).
     """
-    fh, fm, extra = forcing_parts(lm, kx, wave_forcing)
+    fh, fm, extra = forcing_parts(lm, kx, wave_forcing, omega_i=omega_i)
     f = np.multiply.outer(fh, lm.b[:, 0]) + np.multiply.outer(fm, lm.b[:, 1])
     return f if extra is None else f + extra
 
 
-def forcing_parts(lm, kx, wave_forcing: str = "thesis"):
+def forcing_parts(lm, kx, wave_forcing: str = "thesis", *, omega_i):
     """:func:`state_forcing` in parts: (heave force lbf, pitch moment ft lbf, the cushion's forcing of ẋ
     or None), per unit wave amplitude."""
     waves.check_wave_forcing(wave_forcing)
@@ -187,5 +184,39 @@ def forcing_parts(lm, kx, wave_forcing: str = "thesis"):
         if wave_forcing != "thesis":
             sh, sm = seal_forcing(p, lm.op, kx)
             fh, fm = fh + sh, fm + sm
+    if p.fin_area_ft2 != 0:
+        gh, gm = fin_forcing(lm, omega_i, kx)
+        fh, fm = fh + gh, fm + gm
     extra = cushion_forcing(lm, kx) if wave_forcing in ("cushion", "relative") else None
     return fh, fm, extra
+
+
+def fin_forcing(lm, omega_i, kx):
+    """(heave force lbf, pitch moment ft lbf) per unit wave amplitude on the control fin from the water's upward
+    orbital velocity at its station, w = j ω_i e^{−k d_f} e^{j k_x x_f} (``waves.orbital_velocity``; x_f the fin's
+    station, d_f the keel's trim immersion there): the fin's incidence gains w/V, so H_fin = (∂H_fin/∂ż) w and
+    P_fin = arm H_fin (``forces.loads``).  Our extension: the thesis's craft has no fin, and the third listing's
+    fin sees the craft's motion only; without it a fin riding a long wave meets the water at an incidence
+    ż/V that does not vanish, and pitch per unit slope grows like 1/ω as ω → 0."""
+    p, op = lm.op.params, lm.op
+    x = contact.fin_station(p)
+    depth = max(float(contact.local_drafts(p, op.draft_ft, op.theta_rad, x)), 0.0)
+    w = 1j * waves.orbital_velocity(p, np.asarray(omega_i, dtype=float), depth) * np.exp(1j * kx * x)
+    return lm.coeff.dhfzd * w, lm.coeff.dpfzd * w
+
+
+def sea_forcing(lm, sea):
+    """The complex forcing of ẋ (5,) by a regular wave ``sea`` (``contact.RegularWave``) of its amplitude, under
+    the wave forcing the non-linear model in that sea has (``sea.wave_forcing``): :func:`state_forcing`."""
+    p = lm.op.params
+    return state_forcing(lm, sea.kx(p), sea.wave_forcing, omega_i=sea.omega_i) * sea.amplitude_ft
+
+
+def pressure_feedthrough(lm, kx, wave_forcing: str):
+    """The plenum pressure's direct response to the wave inside the cushion, D_pbz η̄_c per unit wave amplitude
+    (lbf ft-2; η̄_c the cushion mean of e^{j k_x x}): the wave's volume A_b η̄_c changes P̄_b at once, as a sink
+    of η̄_c would (:func:`cushion_forcing`), so the linear P̄_b is C x plus this (as ``forces.pressure`` has it).
+    Zero where the wave is not in the cushion ("thesis", "seals")."""
+    if wave_forcing not in ("cushion", "relative"):
+        return 0.0
+    return lm.coeff.dpbz * waves.hull_unit_means(lm.op.params, np.asarray(kx, dtype=float))[0]

@@ -63,18 +63,21 @@ def _outputs(omega_e, fh, fm, lam, cv, vinv_b, lm, extra=None):
     return q @ cv.T                                   # matmul: a third quicker than the same einsum
 
 
-def _amplitudes(models, we, kx, wave_forcing: str):
+def _amplitudes(models, we, wi, kx, wave_forcing: str):
     """z, θ, P̄_b per unit wave amplitude on ``we``'s shape (heading, speed, frequency), for the per-speed
-    ``models`` of :func:`_models` and the hull wave number ``kx`` (broadcast to ``we``'s shape): each speed's
-    linear model asks the forcing layer once for every load of ``wave_forcing`` (``forcing.forcing_parts``)."""
+    ``models`` of :func:`_models`, the incident frequency ``wi`` and the hull wave number ``kx`` (both broadcast
+    to ``we``'s shape): each speed's linear model asks the forcing layer once for every load of ``wave_forcing``
+    (``forcing.forcing_parts``).  P̄_b is C x plus the pressure's direct response to the wave in the cushion
+    (``forcing.pressure_feedthrough``)."""
     shape = we.shape
     z, theta, pbbar = (np.empty(shape, dtype=complex) for _ in range(3))
     for j, parts in enumerate(zip(*models)):
-        kx_j = np.broadcast_to(kx, shape)[:, j]
-        fh, fm, extra = forcing.forcing_parts(parts[-1], kx_j, wave_forcing)
+        kx_j, wi_j = np.broadcast_to(kx, shape)[:, j], np.broadcast_to(wi, shape)[:, j]
+        fh, fm, extra = forcing.forcing_parts(parts[-1], kx_j, wave_forcing, omega_i=wi_j)
         y = _outputs(we[:, j], np.broadcast_to(fh, kx_j.shape), np.broadcast_to(fm, kx_j.shape), *parts,
                      extra=None if extra is None else np.broadcast_to(extra, kx_j.shape + (5,)))
         z[:, j], theta[:, j], pbbar[:, j] = y[..., 0], y[..., 1], y[..., 2]
+        pbbar[:, j] += forcing.pressure_feedthrough(parts[-1], kx_j, wave_forcing)
     return z, theta, pbbar
 
 
@@ -119,7 +122,7 @@ def frequency_response(p: CraftParams, *, omega_e=None, omega_i=None, speed_kts,
         wi, we = f, waves.encounter_frequency(p, f, s, h)
     k = waves.wavenumber(p, wi)
     kx = waves.hull_wavenumber_of(p, wi, h, hull_wavenumber)
-    z, theta, pbbar = _amplitudes(_models(p, speed), np.broadcast_to(we, shape), kx, wave_forcing)
+    z, theta, pbbar = _amplitudes(_models(p, speed), np.broadcast_to(we, shape), wi, kx, wave_forcing)
     data = {"heave": z, "pitch": theta / k, "pbbar": pbbar}
     del theta
     gain = {name: db(x) for name, x in data.items()}               # as the thesis plots them (V-3, V-4)
@@ -236,5 +239,5 @@ def amplitudes(p: CraftParams, omega_i, speed_kts, heading_deg, *, hull_wavenumb
     models = _models(p, speed)
     out = {"omega_e": we, "models": models[-1]}
     for name in wave_forcings:
-        out[name] = _amplitudes(models, we, kx[:, None, :], name)
+        out[name] = _amplitudes(models, we, f, kx[:, None, :], name)
     return out

@@ -130,6 +130,13 @@ class RegularWave:
         phasor = self._amplitude(t_s) * np.exp(1j * self.omega_e(p) * np.asarray(t_s))
         return tuple((phasor * m).imag for m in waves.hull_unit_means(p, self.kx(p)))
 
+    def vertical_velocity(self, p: CraftParams, x_ft, depth_ft, t_s):
+        """Upward velocity of the water (ft/s) at hull station ``x_ft``, ``depth_ft`` below the calm surface:
+        the linear deep-water orbital velocity ω_i A e^{−k d} cos(ω_e t + k_x x) (``waves.orbital_velocity``),
+        the ramp's own rate left out (it is slow against the wave)."""
+        return waves.orbital_velocity(p, self.omega_i, depth_ft) * self._amplitude(t_s) * np.cos(
+            self.omega_e(p) * t_s + self.kx(p) * np.asarray(x_ft))
+
 
 def hull_terms(p: CraftParams, sea, t_s):
     """What the sea adds to the hull in the "cushion" and "relative" forcings, ``(cushion, fwd, aft,
@@ -214,6 +221,21 @@ def wave_terms(p: CraftParams, draft_ft, theta_rad, sea: RegularWave | None, t_s
     bow_gap = keel_gap[-1]
     gap_area = p.width_ft * bow_gap + 2 * _along_hull(w, keel_gap)
     return force, moment, gap_area, eta[-1], eta[0]
+
+
+def fin_station(p: CraftParams) -> float:
+    """The control fin's station x (forward from the geometric centre), ``fin_from_stern`` ahead of the stern."""
+    return p.fin_from_stern_ft - p.length_ft / 2
+
+
+def fin_water_velocity(p: CraftParams, draft_ft, theta_rad, sea, t_s):
+    """Upward velocity of the water at the control fin (ft/s), which adds to its angle of attack (``forces.loads``):
+    the sea's orbital velocity at the fin's station, at the keel's local immersion there (the fin hangs at the
+    keel).  Zero without a fin or a sea."""
+    if sea is None or p.fin_area_ft2 == 0:
+        return 0.0
+    x = fin_station(p)
+    return sea.vertical_velocity(p, x, np.maximum(local_drafts(p, draft_ft, theta_rad, x), 0.0), t_s)
 
 
 def gap_leak(p: CraftParams, gap_area_ft2, pbbar_lbf_ft2):

@@ -144,14 +144,15 @@ def fin_arm(p: CraftParams) -> float:
 
 def loads(p: CraftParams, draft_ft, theta_rad, pbbar_lbf_ft2, zdot_ft_s=0.0, omega_rad_s=0.0,
           wave_bow_ft=0.0, wave_stern_ft=0.0, wave_fwd_ft=0.0, wave_aft_ft=0.0, wave_slope=0.0,
-          fin_deflection_rad=0.0, speed_ft_s=None) -> Loads:
+          fin_deflection_rad=0.0, speed_ft_s=None, wave_fin_ft_s=0.0) -> Loads:
     """Hull forces and moments at a draft, pitch, plenum pressure and motion (II-14 … II-40, and the
     control fin of the third listing).  ``wave_bow_ft``, ``wave_stern_ft``: the wave surface at the bow
     and stern seals, raising their contact (see ``contact.py``); ``wave_fwd_ft``, ``wave_aft_ft``, ``wave_slope``:
     the mean wave height over the hull forward and aft of the C.G. and its mean slope, which in the
     "relative" forcing raise the sidewall mean drafts L̄_d1, L̄_d2 and turn the planing angle to θ − slope
     (``contact.hull_terms``).  ``speed_ft_s``: the craft speed in the planing and fin loads, ``p.speed_ft_s``
-    unless given (one per state for a batch of runs at several speeds, ``ensemble.py``)."""
+    unless given (one per state for a batch of runs at several speeds, ``ensemble.py``).  ``wave_fin_ft_s``: the
+    upward velocity of the water at the fin (``contact.fin_water_velocity``)."""
     v = p.speed_ft_s if speed_ft_s is None else speed_ft_s
     fwd, aft = arms(p)
     rho_g = p.rho_slug_ft3 * p.g_ft_s2
@@ -184,11 +185,13 @@ def loads(p: CraftParams, draft_ft, theta_rad, pbbar_lbf_ft2, zdot_ft_s=0.0, ome
     h_plan = -(p.cla / 2) * p.rho_slug_ft3 * v**2 * (ws1 + ws2) * p.length_ft * (theta_rad - wave_slope)  # (II-30, 31)
     p_plan = p.planing_arm_ft * h_plan                                   # (II-40)
 
-    # control fin (listing 3): lift on the angle of attack θ + δ + (ż + arm ω)/V of the flow at the fin,
+    # control fin (listing 3): lift on the angle of attack θ + δ + (ż + arm ω + w)/V of the flow at the fin,
     # δ the commanded deflection (positive trailing edge down: more lift, bow down; 0 is the listing's
-    # passive fin).  H_fin = −(C_LF/2) ρ S (V² (θ + δ) + V (ż + arm ω)); P_fin = arm H_fin.
+    # passive fin), w the upward velocity of the water there (the wave's orbital velocity; not in the thesis,
+    # whose craft has no fin: a fin riding a long wave then meets the flow at no incidence).
+    # H_fin = −(C_LF/2) ρ S (V² (θ + δ) + V (ż + arm ω + w)); P_fin = arm H_fin.
     h_fin = -(p.fin_lift_slope / 2) * p.rho_slug_ft3 * p.fin_area_ft2 * (
-        v**2 * (theta_rad + fin_deflection_rad) + v * (zdot_ft_s + fin_arm(p) * omega_rad_s))
+        v**2 * (theta_rad + fin_deflection_rad) + v * (zdot_ft_s + fin_arm(p) * omega_rad_s + wave_fin_ft_s))
     p_fin = fin_arm(p) * h_fin
 
     return Loads(h_pres, h_buoy1, h_buoy2, h_seal1, h_seal2, h_damp1, h_damp2, h_plan, h_fin,
@@ -223,7 +226,7 @@ def derivative(p: CraftParams, x, force_lbf=0.0, moment_ft_lbf=0.0, sea=None, t_
     pbbar = plenum.gauge_pressure(p, mb, plenum.plenum_volume(p, draft, theta) - p.ab_ft2 * cushion)
     extra_force, extra_moment, gap, eta_bow, eta_stern = contact.wave_terms(p, draft, theta, sea, t_s)
     f = loads(p, draft, theta, pbbar, zdot, omega, eta_bow, eta_stern, wave_fwd, wave_aft, slope,
-              fin_deflection_rad, speed_ft_s)
+              fin_deflection_rad, speed_ft_s, contact.fin_water_velocity(p, draft, theta, sea, t_s))
     leak = contact.gap_leak(p, gap, pbbar)
     z2dot = (f.heave + p.weight_lbf + force_lbf + extra_force) / p.mass_slug
     alfa = (f.pitch + p.mf0_ft_lbf + moment_ft_lbf + extra_moment) / p.iyy_slug_ft2

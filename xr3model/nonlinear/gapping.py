@@ -286,7 +286,7 @@ def forced(lm: LinearModel, forcing: np.ndarray, eta_bow: complex, omega_e: floa
 
 
 def wave_forcing(lm: LinearModel, sea):
-    """(ẋ forcing amplitude, η̂ at the bow) of a regular wave for :func:`forced`: buoyancy and seal
-    contact, as the non-linear model has them (``forcing.wave_loads``)."""
+    """(ẋ forcing amplitude, η̂ at the bow) of a regular wave for :func:`forced`, as the non-linear model in
+    that sea has them (``forcing.sea_forcing``)."""
     p = lm.op.params
-    return lm.b @ forcing.wave_loads(p, lm.op, sea), sea.amplitude_ft * forcing.bow_elevation(p, sea.kx(p))
+    return forcing.sea_forcing(lm, sea), sea.amplitude_ft * forcing.bow_elevation(p, sea.kx(p))

@@ -149,4 +149,4 @@ def wave_inputs(plant: Plant, omega_i, sea: Sea, wave_forcing: str = "seals", hu
     wi = np.asarray(omega_i, dtype=float)
     we = waves.encounter_frequency(p, wi, p.speed_kts, sea.heading_deg)
     kx = waves.hull_wavenumber_of(p, wi, sea.heading_deg, hull_wavenumber)
-    return we, forcing.state_forcing(plant.model, kx, wave_forcing), forcing.bow_elevation(p, kx)
+    return we, forcing.state_forcing(plant.model, kx, wave_forcing, omega_i=wi), forcing.bow_elevation(p, kx)

@@ -85,7 +85,7 @@ def closed_loop_runs(p: CraftParams, c: DigitalController, seas, *, actuator: Ac
 
     # the linear model's forcing, at the RK4 stage times (every half step), from the same components
     half = dt_s / 2
-    coeff = forcing.state_forcing(lm, sea.kx(p), wave_forcing)                      # (C, 5)
+    coeff = forcing.state_forcing(lm, sea.kx(p), wave_forcing, omega_i=sea.omega_i)                      # (C, 5)
     f_lin = seaway.component_series(sea, p, coeff, half * np.arange(2 * n_steps + 1))   # (T2, 5, runs)
     eta_bow_lin = seaway.component_series(sea, p, forcing.bow_elevation(p, sea.kx(p)), dt_s * np.arange(n_steps + 1))
 

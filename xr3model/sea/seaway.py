@@ -79,6 +79,16 @@ class IrregularSea:
         eta = np.tensordot(spatial, phasors, axes=([-1], [0])).imag    # x.shape + batch
         return self.ramp(t_s) * eta
 
+    def vertical_velocity(self, p: CraftParams, x_ft, depth_ft, t_s):
+        """Upward water velocity (ft/s) at station ``x_ft`` and ``depth_ft`` below the calm surface (scalars, or
+        one per run of a batch): Σ_n ω_n a_n e^{−k_n d} cos(ω_e,n t + k_x,n x + φ_n) (``waves.orbital_velocity``)."""
+        d = np.asarray(depth_ft, dtype=float)
+        batch = self.amplitude_ft.ndim - 1
+        w = waves.orbital_velocity(p, self.omega_i.reshape((-1,) + (1,) * d.ndim), d)      # (C,) + d.shape
+        w = w.reshape(w.shape + (1,) * (batch - d.ndim))
+        spatial = np.exp(1j * self.kx(p) * x_ft).reshape((-1,) + (1,) * batch)
+        return self.ramp(t_s) * np.sum(w * (spatial * self._phasors(p, t_s)).real, axis=0)
+
     def hull_means(self, p: CraftParams, t_s):
         """(cushion, fwd, aft, slope) at ``t_s``, in closed form per component (``waves.hull_unit_means``)."""
         phasors = self._phasors(p, t_s)

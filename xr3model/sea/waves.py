@@ -120,6 +120,14 @@ def hull_wavenumber_of(p: CraftParams, omega_i, heading_deg, hull_wavenumber: st
     return k if hull_wavenumber == "thesis" else -k * cos_heading(heading_deg)
 
 
+def orbital_velocity(p: CraftParams, omega_i, depth_ft):
+    """Amplitude of the upward orbital velocity of a deep-water wave of unit amplitude at ``depth_ft`` below the
+    calm surface, ω_i e^{−k d} (ft/s per ft; Airy theory).  In the craft's frame the phase is that of the surface
+    at the same station: w = ω_i e^{−k d} cos(ω_e t + k_x x) where η = sin(ω_e t + k_x x), since the earth-fixed
+    rate of the surface, ω_e − V k_x, is ω_i (V-8) in the projected convention."""
+    return np.asarray(omega_i) * np.exp(-wavenumber(p, omega_i) * depth_ft)
+
+
 def hull_unit_means(p: CraftParams, kx):
     """Per unit wave amplitude, the complex means of e^{j k_x x} over the cushion (−L/2 … L/2), over the hull
     forward (X_cg … L/2) and aft (−L/2 … X_cg) of the C.G., and the mean slope over the hull, as

@@ -74,6 +74,9 @@ class Tabulated:
         e = self.eta[:, j]
         return e.reshape(e.shape + (1,) * max(0, x.ndim - e.ndim))
 
+    def vertical_velocity(self, p, x_ft, depth_ft, t_s):
+        return self.sea.vertical_velocity(p, x_ft, depth_ft, t_s)
+
     def hull_means(self, p, t_s):
         j = self._index(t_s)
         if j is None or p is not self.p:
@@ -92,7 +95,7 @@ def linear_run(lm, cases, duration_s: float, dt_s: float = 0.04) -> dict:
     half = dt_s / 2
     t_half = half * np.arange(2 * n + 1)
     times = dt_s * np.arange(n + 1)
-    f_t = np.stack([component_series(sea, p, forcing.state_forcing(lm, sea.kx(p), wf), t_half) for sea, wf in cases],
+    f_t = np.stack([component_series(sea, p, forcing.state_forcing(lm, sea.kx(p), wf, omega_i=sea.omega_i), t_half) for sea, wf in cases],
                    axis=-1)                                                            # (T2, 5, K)
     states = np.empty((n + 1, 5, len(cases)))
     a = lm.a

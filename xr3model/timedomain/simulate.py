@@ -116,9 +116,9 @@ class WaveRun:
 
 def forced_state(lm: LinearModel, sea, a: np.ndarray | None = None) -> np.ndarray:
     """Complex state amplitudes (z, ż, θ, ω, M_b) of the periodic response to ``sea`` of the linear
-    model (or of state matrix ``a``, e.g. the exact Jacobian), with the seal contact forcing the
-    non-linear model has (``forcing.wave_loads``)."""
-    b = lm.b @ forcing.wave_loads(lm.op.params, lm.op, sea)
+    model (or of state matrix ``a``, e.g. the exact Jacobian), forced as the non-linear model is in that sea
+    (``forcing.sea_forcing``)."""
+    b = forcing.sea_forcing(lm, sea)
     return np.linalg.solve(1j * sea.omega_e(lm.op.params) * np.eye(5) - (lm.a if a is None else a), b)
 
 
@@ -158,7 +158,7 @@ def wave_run(p: CraftParams, sea, *, settle_periods: int = 30, analysis_periods:
     else:
         status = "ok"
     gap = np.array([contact.wave_terms(p, xi[0] + p.zs_ft, xi[2], sea, ti)[2] for ti, xi in zip(sol.t, sol.y.T)])
-    return WaveRun(op=op, omega_e=we, time_s=sol.t, state=sol.y, pbbar_lbf_ft2=forces.pressure(p, sol.y),
+    return WaveRun(op=op, omega_e=we, time_s=sol.t, state=sol.y, pbbar_lbf_ft2=forces.pressure(p, sol.y, sea, sol.t),
                    gap_area_ft2=gap, window=sol.t >= settle_periods * period - 1e-9, status=status)
 
 
