@@ -63,13 +63,13 @@ def compare(ds, golden, study: str) -> None:
 
 # --- the claims' golden verdicts (write_verdicts: added with the thesis-checks split) -------------------------
 def write_verdicts(table=None, folder: Path = FOLDER) -> list[Path]:
-    """Write the golden verdicts on purpose: ``claims_status.csv`` (key, kind, status of every claim) and
+    """Write the golden verdicts on purpose: ``claims_status.csv`` (key, kind, status and feature of every claim) and
     ``claims_reproduced.txt`` (the reproduced keys), from the golden datasets of ``folder`` unless a claims
     table (``xr3model.study.claims_table.evaluate``) is given."""
     from xr3model.study import claims_table
     t = claims_table.evaluate(folder) if table is None else table
     status = folder / "claims_status.csv"
-    t[["kind", "status"]].sort_index().to_csv(status, index_label="key")
+    t[["kind", "status", "feature"]].sort_index().to_csv(status, index_label="key")
     listed = folder / "claims_reproduced.txt"
     listed.write_text("\n".join(sorted(t.index[t.status == "reproduced"])) + "\n")
     return [status, listed]

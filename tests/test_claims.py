@@ -21,7 +21,7 @@ import xarray as xr
 
 import golden as golden_data
 from xr3model import series
-from xr3model.thesis import checks, grids, readings, reductions, statements, tolerance
+from xr3model.thesis import calibration, checks, evaluate, features, grids, readings, reductions, statements, tolerance
 from xr3model.study import claims_table, io
 from xr3model import params
 from xr3model.study.chapters import trim_table
@@ -54,11 +54,17 @@ def test_claim_on_the_golden_dataset(check):
     row = _table(check.study).loc[check.key]
     assert row.thesis == check.claim.value and row.source == check.claim.source and row.quote == check.claim.quote
     expected = VERDICTS.loc[check.key]
+    assert row.feature == expected.feature, f"{check.key}: now of feature {row.feature!r}, golden {expected.feature!r}"
     assert (row.status, row.kind) == (expected.status, expected.kind), (
         f"{check.key}: now {row.status} ({row.kind}), golden {expected.status} ({expected.kind}); ours {row.ours:.5g}, "
         f"{row.tolerance}; {row.why}.  If the change is meant, regenerate: golden.write_verdicts()")
     band = check.band()
     numeric = band is not None and np.isfinite(row.ours) and not check.criterion and check.claim.resolution != "words"
+    if np.isfinite(row.on_grid):                  # judged on the thesis's grid (item 4): the grid point prints as it
+        numeric = False
+        lo, hi = tolerance.digits_interval(check.claim.value, check.claim.printed)
+        if row.status == "reproduced" and "no grid point prints" not in row.why:
+            assert lo <= row.on_grid <= hi
     if row.status == "reproduced" and numeric:
         assert band.lo <= row.ours <= band.hi
     if row.status == "differs" and numeric and check.require is None:
@@ -75,16 +81,26 @@ def test_the_table_has_the_columns_the_book_renders():
     assert set(t.kind) <= {"independent", "calibrated", "consistency", "other model"}
 
 
-def test_headline_counts_independent_claims_apart(tmp_path):
+def test_headline_counts_independent_features_apart(tmp_path):
     t = claims_table.evaluate(GOLDEN)
     written = golden_data.write_verdicts(t, tmp_path)            # the verdicts as regenerated: today's stored ones
     assert [p.read_text() for p in written] == [(GOLDEN / p.name).read_text() for p in written]
     c = checks.counts(t)
-    ind = c["independent"]
-    n, m = ind["reproduced"], ind["reproduced"] + ind["differs"]
-    assert checks.headline(t).startswith(f"{n} of {m} independent claims reproduced")
     assert sum(sum(v.values()) for v in c.values()) == len(t) == len(KEYS)
     assert set(t.status[t.kind == "other model"]) == {"beside"}
+    h = checks.headline_counts(t)
+    ft = evaluate.feature_table(t)
+    ind = ft[ft.kind == "independent"]
+    n = int((ind.status == "reproduced").sum())
+    assert (h.reproduced, h.judged) == (n, n + int((ind.status == "differs").sum()))
+    assert h.numbers == int(ind.number[ind.status == "reproduced"].sum()) and 0 < h.numbers < n
+    assert h.robust is not None and 0 < h.robust <= n and set(h.fragile) == set(ind.index[ind.status == "reproduced"])
+    assert h.sentence.startswith(f"{n} of {h.judged} independent features reproduced; {h.robust} of them under every "
+                                 f"documented reading; {h.numbers} of the {n} are numbers, the rest yes/no statements")
+    assert checks.headline(t) == h.sentence
+    assert len(ft) < len(t)                                      # features, not sentences
+    assert sum(v["reproduced"] for v in h.per_chapter.values()) == n
+    assert sum(v["statements"] for v in h.per_chapter.values()) == len(t)
 
 
 # --- the tolerance classes: their derivation from the source and their boundaries ---------------------
@@ -242,6 +258,154 @@ def test_every_reading_is_on_the_reading_page_and_at_its_parameter():
                 assert "calibrated on" in source and all(k in source for k in r.calibrated_on[:3]), r.parameter
 
 
+# --- item 1: features, not sentences ------------------------------------------------------------------------
+def test_one_null_named_by_three_sentences_is_one_feature():
+    f = checks.features()
+    for v in (10, 20, 30):
+        assert f[f"ahead.heave_null_{v}kts"] == f[f"nulls.heave_null_n1_{v}kts"] == f[f"nulls.l_over_lambda_null_1_{v}kts"]
+    assert f["nulls.heave_null_n2_10kts"] == f["nulls.heave_null_n2_alt_10kts"] == f["nulls.l_over_lambda_null_2_10kts"]
+    assert f["nulls.heave_null_n3_10kts"] == f["nulls.heave_null_n3_alt_10kts"] == f["nulls.l_over_lambda_null_3_10kts"]
+    assert f["nulls.heave_null_n2_10kts"] != f["nulls.heave_null_n3_10kts"] != f["nulls.heave_null_n1_10kts"]
+    assert f["ahead.heave_peak_10kts"] == f["nulls.l_over_lambda_pitch_node_10kts"] == f["nulls.pitch_node_omega_i_10kts"]
+    assert f["ahead.pitch_peak_10kts"] != f["ahead.heave_peak_10kts"]                # two responses, two features
+    assert f["spectra.ahead_pitch_minimum"] != f["spectra.ahead_pitch_rate_rise"]     # 2.0 against our 1.23
+
+
+def test_the_feature_rule_groups_every_pair_of_located_statements_within_a_quarter_octave():
+    """Recomputed pairwise from the loci: same response, kind, speed, heading and claim kind, encounter
+    frequencies within a quarter octave, must share a feature; a feature without a declared label or such a
+    pair is a single statement."""
+    f = checks.features()
+    loci = [(c, features.locus(c)) for c in checks.CHECKS]
+    loci = [(c, lo) for c, lo in loci if lo is not None]
+    assert len(loci) > 40
+    for a, la in loci:
+        for b, lb in loci:
+            same_curve = (la.var, la.kind, la.speed_kts, la.heading_deg, a.claim.kind) == \
+                         (lb.var, lb.kind, lb.speed_kts, lb.heading_deg, b.claim.kind)
+            if same_curve and abs(math.log(abs(la.omega_e) / abs(lb.omega_e))) <= math.log(tolerance.SEARCH):
+                assert f[a.key] == f[b.key], (a.key, b.key)
+    # the L/λ and ω_i coordinates carried to ω_e by (V-6) and (V-8): L/λ = 1 at 10 kts is ω_i 3.17, ω_e 8.43
+    lo = features.locus(next(c for c in checks.CHECKS if c.key == "nulls.l_over_lambda_null_1_10kts"))
+    assert lo.omega_e == pytest.approx(float(grids.encounter(math.sqrt(2 * math.pi * 32.0 / 20.0), 10.0)))
+    assert features.status(["reproduced", "differs"]) == "differs"
+    assert features.status(["reproduced", "not found"]) == "reproduced"
+    assert features.status(["not reproducible"]) == "not reproducible"
+
+
+def test_the_headline_counts_a_feature_once():
+    rows = [dict(key=k, kind="independent", status=s, feature=feat, number=True, study="x")
+            for k, s, feat in (("a", "reproduced", "null"), ("b", "reproduced", "null"), ("c", "reproduced", "null"),
+                               ("d", "differs", "peak"), ("e", "reproduced", "peak"), ("f", "reproduced", "slope"))]
+    t = pd.DataFrame(rows).set_index("key")
+    h = evaluate.headline_counts(t, pd.DataFrame(columns=["reading", "alternative", "key", "status", "ours"]))
+    assert (h.reproduced, h.judged, h.robust) == (2, 3, None)
+
+
+# --- item 2: calibration complete -------------------------------------------------------------------------------
+def test_calibration_follows_the_readings_rules():
+    by = readings.calibrated_by()
+    f = checks.features()
+    explicit = {k for r in readings.READINGS for k in r.calibrated_on}
+    at_mode = {c.key for c in checks.CHECKS for r in readings.READINGS if r.mode and calibration.at_mode(c, r.mode)}
+    for c in checks.CHECKS:                          # (c): a feature is calibrated whole
+        if c.key in by:
+            assert all(k in by for k, v in f.items() if v == f[c.key] and next(
+                x for x in checks.CHECKS if x.key == k).claim.kind == "model"), c.key
+    seeds = explicit | at_mode
+    assert set(by) == {k for k in f if any(f[k] == f[s] for s in seeds) and
+                       next(x for x in checks.CHECKS if x.key == k).claim.kind == "model"}
+    # the issue's examples: the 15-kt resonance on the 4.10 rad/s mode, the pitch-node claims built on the nodes
+    for key in ("spectra.ahead_pitch_rate_peak", "spectra.cross_pitch_resonance", "spectra.following_pitch_resonance",
+                "spectra.ahead_pitch_flat_top", "nulls.pitch_node_in_pitch", "nulls.pitch_node_nearly_constant",
+                "ahead.pitch_resonance_20kts", "modes.pitch_real"):
+        assert key in by and "pitch inertia I_yy" in by[key], key
+    # (b) on the model: a located peak within a quarter octave of our 15-kt pitch frequency, and not a null there
+    assert calibration.mode_frequencies()[15.0] == pytest.approx(4.10, abs=0.01)
+    peak = checks.Check("p", statements._n("4.26", "rad s-1", "s", "q", "grid_vi"), "x",
+                        reductions_partial("resonance", "pitch", 4.26, 15.0))
+    null = checks.Check("n", statements._n("4.26", "rad s-1", "s", "q", "grid_vi"), "x",
+                        reductions_partial("null", "pitch", 4.26, 15.0))
+    far = checks.Check("f", statements._n("6.0", "rad s-1", "s", "q", "grid_vi"), "x",
+                       reductions_partial("null", "pitch", 6.0, 15.0, kind="max"))
+    assert calibration.at_mode(peak, "pitch") and not calibration.at_mode(null, "pitch") and not calibration.at_mode(far, "pitch")
+    for key in ("ahead.heave_null_10kts", "spectra.cross_pitch_node_high", "step.pitch_less_damped"):
+        assert key not in by, key
+
+
+def reductions_partial(name, *args, **kw):
+    from functools import partial
+    return partial(getattr(reductions, name), *args, **kw)
+
+
+# --- item 4: judged as the thesis's grid printed it --------------------------------------------------------------
+def _null_between_grid_points(w0, depth_eps, speed=20.0):
+    w = np.geomspace(1.0, 25.0, 4000)
+    h = (w - w0 + 1j * depth_eps) / (w + 10.0)
+    return xr.Dataset({"heave": (("speed_kts", "heading_deg", "omega_e"), h[None, None])},
+                      coords={"speed_kts": [speed], "heading_deg": [180.0], "omega_e": w})
+
+
+def test_a_null_is_judged_by_the_grid_point_that_shows_it():
+    """A null at 13.75 rad/s, between the grid points 13.13 and 14.005, is seen at the latter, which prints '14' as
+    the thesis's printout did; a null at 12.9 is seen at 13.13 and does not print '14'."""
+    claim = statements._n("14", "rad s-1", "s", "q", "grid_v")
+    axis = grids.Axis(grids.GRID_V, "omega_e", 20.0)
+    g = grids.GRID_V.points()
+    near = _null_between_grid_points(13.75, 0.05)                     # between 13.33 and 14.005, nearer the latter
+    r = reductions.judge_on_grid(near, readings.CHOSEN, claim, axis, "heave", 14.0, "min", speed_kts=20.0,
+                                 heading_deg=180.0)
+    assert r.holds and r.value == pytest.approx(g[41]) and "printed 14" in r.text
+    off = _null_between_grid_points(12.9, 0.05)
+    r = reductions.judge_on_grid(off, readings.CHOSEN, claim, axis, "heave", 14.0, "min", speed_kts=20.0,
+                                 heading_deg=180.0)
+    assert not r.holds
+    assert reductions.printed_like(3.3979, "3.39") == "3.39" and reductions.printed_like(14.005, "14") == "14"
+
+
+def test_a_bump_the_grid_does_not_show_is_not_reproduced():
+    w = np.geomspace(1.0, 25.0, 4000)
+    bump = 1 + 0.07 * np.exp(-((np.log(w / 14.0)) / 0.01) ** 2)     # 0.3 dB, narrower than a grid step
+    ds = xr.Dataset({"heave": (("speed_kts", "heading_deg", "omega_e"), bump[None, None] / w)},
+                    coords={"speed_kts": [20.0], "heading_deg": [180.0], "omega_e": w})
+    claim = statements._n("14", "rad s-1", "s", "q", "grid_v")
+    r = reductions.judge_on_grid(ds, readings.CHOSEN, claim, grids.Axis(grids.GRID_V, "omega_e", 20.0), "heave", 14.0,
+                                 "max", speed_kts=20.0, heading_deg=180.0)
+    assert not r.holds
+
+
+def test_the_issues_grid_examples():
+    t = claims_table.evaluate(GOLDEN)
+    for key in ("ahead.heave_null_20kts", "spectra.cross_pitch_null"):       # print as the thesis's numbers on its grid
+        assert t.status[key] == "reproduced" and np.isfinite(t.on_grid[key]), key
+        assert not checks.Check("", next(c for c in checks.CHECKS if c.key == key).claim, "", None,
+                                axis=next(c for c in checks.CHECKS if c.key == key).axis).band().holds(t.ours[key])
+    assert t.status["nulls.l_over_lambda_node_3_5_10kts"] == "differs"     # a 0.6 dB bump the grid does not show
+
+
+# --- item 5: yes/no statements carry a margin ---------------------------------------------------------------------
+def test_sharper_needs_more_than_one_grid_step():
+    assert tolerance.width_margin(grids.GRID_VI) == pytest.approx(math.log(78.5) / 50)
+    w = np.geomspace(0.1, 7.85, 8001)
+    one, wider = _second_order(w, 4.2, 0.02), _second_order(w, 4.2, 0.0202)     # width ratio 0.99
+    ds = xr.Dataset({"pitch": (("speed_kts", "heading_deg", "omega_e"), np.stack([one, wider])[None]),
+                     "pitch_rate": (("speed_kts", "heading_deg", "omega_e"), np.stack([one * w, one])[None])},
+                    coords={"speed_kts": [15.0], "heading_deg": [90.0, 180.0], "omega_e": w})
+    from xr3model.thesis.checks import pitch_spectra
+    r = pitch_spectra.sharper("pitch", 90.0, 4.26, "pitch", 180.0, 4.26, ds, readings.CHOSEN)
+    assert r.value == pytest.approx(0.99, abs=3e-3) and not r.holds        # narrower, but by far less than a step
+
+
+# --- item 7: the categories say what is compared ---------------------------------------------------------------------
+def test_other_programs_results_are_other_model_and_a_curve_doing_the_opposite_differs():
+    t = claims_table.evaluate(GOLDEN)
+    for key in ("nonlinear.lock_10kts", "nonlinear.lock_20kts", "ride.pitch_acceleration_ratio_trial", "ride.not_severe"):
+        assert t.kind[key] == "other model" and t.status[key] == "beside", key
+    assert t.status["spectra.ahead_pitch_rate_rise"] == "differs" and t.ours["spectra.ahead_pitch_rate_rise"] < 1.5
+    why = t.why["step.pitch_rate_ratio"]
+    assert "peak to peak" in why and "RMS" in why and "largest" in why
+
+
 # --- the reductions on closed-form curves ---------------------------------------------------------------
 W = np.geomspace(1.0, 25.0, 400)
 STEP = np.log(W[1] / W[0])
@@ -331,37 +495,91 @@ def test_the_listing_iteration_at_33_ft_s_prints_the_table_and_at_33_6_does_not(
     assert float(at33.listing_speed_ft_s) == pytest.approx(33.0)
 
 
-# --- the stored sensitivity table -------------------------------------------------------------------------
+# --- the stored sensitivity table: computed for the book's run, the thesis defaults -----------------------
+@lru_cache(maxsize=None)
+def _fresh_at_defaults(study):
+    from xr3model.study import registry
+    return checks.table(registry.run(study, {}), study)
+
+
 def test_the_stored_sensitivity_table_is_current():
-    """``xr3 claims sensitivity`` re-ran every study (but the describing function) at the golden parameters;
-    its 'as chosen' statuses must be today's golden verdicts, or the table is stale."""
-    s = pd.read_csv(resources.files("xr3model").joinpath(checks.SENSITIVITY_FILE))
+    """``xr3 claims sensitivity`` re-ran every study (but the describing function) at the thesis defaults; its
+    'as chosen' statuses must be those of fresh runs at the defaults today, or the table is stale."""
+    s = checks.stored_sensitivity()
     chosen = s[s.reading == "chosen"].set_index("key").status
-    skipped = {c.key for c in checks.CHECKS if c.study in checks.SENSITIVITY_SKIP}
-    expected = VERDICTS.status[[k for k in VERDICTS.index if k not in skipped]]
-    stale = {k: (chosen.get(k), v) for k, v in expected.items() if chosen.get(k) != v}
-    assert not stale, f"regenerate with `xr3 claims sensitivity --params tests/golden/params.json`: {stale}"
+    studies = [st for st in checks.studies() if st not in checks.SENSITIVITY_SKIP]
+    fresh = pd.concat([_fresh_at_defaults(st).status for st in studies])
+    stale = {k: (chosen.get(k), v) for k, v in fresh.items() if chosen.get(k) != v}
+    assert not stale, f"regenerate with `xr3 claims sensitivity`: {stale}"
     labels = {label for _, label, _ in readings.alternatives()}
     assert set(s.alternative) - {"as chosen"} == labels
 
 
 def test_every_claim_that_differs_has_a_sensitivity():
+    """Every claim that differs in the stored run has its own sensitivity text (the lookup, not a fallback)."""
+    s = checks.stored_sensitivity()
+    chosen = s[s.reading == "chosen"]
+    texts = checks.sensitivity_text()
+    differing = list(chosen.key[chosen.status == "differs"])
+    missing = [k for k in differing if not texts.get(k)]
+    assert len(differing) > 10 and not missing, f"no sensitivity for {missing}"
     for study in dict.fromkeys(c.study for c in checks.CHECKS):
         t = _table(study)
         assert (t.sensitivity[t.status == "differs"] != "").all()
         assert (t.sensitivity[t.status != "differs"] == "").all()
 
 
+def test_the_sensitivity_guard_fails_when_the_lookup_returns_nothing(monkeypatch):
+    monkeypatch.setattr(checks, "sensitivity_text", lambda: {})
+    with pytest.raises(AssertionError, match="no sensitivity for"):
+        test_every_claim_that_differs_has_a_sensitivity()
+
+
 def test_the_sensitivity_rerun_reproduces_the_stored_table_for_the_trim_chapter():
-    """study.sensitivity re-run for one chapter at the golden parameters gives the statuses the stored
-    table (xr3model/data/claims_sensitivity.csv, written by the code before the checks were split) holds."""
-    from io import StringIO
-    from importlib import resources
+    """study.sensitivity re-run for one chapter at the defaults gives the statuses the stored table holds."""
     from xr3model.study import sensitivity
-    fresh = sensitivity.sensitivity(golden_data.parameters(), studies=("trim_table",))
-    stored = pd.read_csv(StringIO(resources.files("xr3model").joinpath(checks.SENSITIVITY_FILE).read_text()))
+    fresh = sensitivity.sensitivity({}, studies=("trim_table",))
+    stored = checks.stored_sensitivity()
     stored = stored[stored.key.isin(set(fresh.key))]
     on = ["reading", "alternative", "key"]
     both = fresh.merge(stored, on=on, suffixes=("", "_stored"))
     assert len(both) == len(fresh) == len(stored) > 20
     assert (both.status == both.status_stored).all()
+
+
+# --- item 8: the verdicts on fresh runs of the studies (the golden runs CI makes) ------------------------------
+def stale_verdicts(t: pd.DataFrame) -> dict:
+    """Claim → ((kind, status) now, golden) where a claims table differs from the golden verdicts."""
+    return {k: ((t.kind[k], t.status[k]), (VERDICTS.kind[k], VERDICTS.status[k])) for k in t.index
+            if (t.kind[k], t.status[k]) != (VERDICTS.kind[k], VERDICTS.status[k])}
+
+
+@pytest.mark.parametrize("study", checks.studies())
+def test_the_verdicts_on_a_fresh_run_of_the_study(study, golden):
+    """The study's notebook run afresh at the golden parameters (``golden``: once per session, shared with
+    tests/test_studies.py) gives every claim its golden verdict: a change of the physics that moves a verdict
+    (the heave wave forcing x3, say) fails here, not only against the stored datasets."""
+    folder = golden(study)
+    t = checks.table(io.open_dataset(folder / "results" / f"{study}.nc"), study)
+    stale = stale_verdicts(t)
+    assert not stale, f"{study}: verdicts moved on a fresh run: {stale}.  If meant, regenerate: golden.write_verdicts()"
+
+
+# --- item 6: the step run's start, read from the listing --------------------------------------------------------
+def test_the_listing_starts_the_step_from_the_residuals_its_loop_last_computed():
+    from xr3model.params import FPS_PER_KNOT
+    from xr3model.model.trim import trim
+    from xr3model.study.chapters import time_validation
+    p = params.CraftParams(speed_kts=33.0 / FPS_PER_KNOT)
+    last = time_validation.last_loop_residuals(p)
+    assert last == pytest.approx([-10.29, -7.65], abs=0.01)           # the perturbed point of the last pass
+    op = trim(p, "thesis")
+    assert (op.residual_force_lbf, op.residual_moment_ft_lbf) == pytest.approx((8.74, 6.51), abs=0.01)
+    assert time_validation.Settings().listing_start == "listing"
+    alt = {label: a for name, label, a in readings.alternatives() if name == "start of the step run"}
+    assert alt == {"the residuals at the final trim point": {"time_validation": {"listing_start": "trim point"}}}
+    s = checks.stored_sensitivity()
+    chosen = s[s.reading == "chosen"].set_index("key").status
+    other = s[s.alternative == "the residuals at the final trim point"].set_index("key").status
+    flipped = {k for k in other.index if k.startswith("step.") and other[k] != chosen[k]}
+    assert {"step.draft_tends_lower", "step.draft_error"} <= flipped

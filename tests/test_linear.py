@@ -5,6 +5,7 @@ import pytest
 
 from xr3model import CraftParams, linearize
 from xr3model.thesis import checks, statements
+from xr3model.thesis.tolerance import LIGHT_DAMPING
 from xr3model.model import forces
 from xr3model.model.trim import trim
 from xr3model.model.linear import numerical_jacobian
@@ -65,8 +66,15 @@ def test_mode_pattern_of_chapter_III_F(model):
     assert -45 < hp.real < -25 and 25 < hp.imag < 45
     # "a real eigenvalue in the vicinity of -.5": ours -0.27
     assert -1.0 < real.real < 0.0
-    # "an additional complex pair near 0 +- 4j ... very lightly-damped": |Re| < 2 % of |lambda|
-    assert abs(modes["pitch"].zeta) < 0.02 and 3.0 < pitch.imag < 6.0
+    # "an additional complex pair near 0 +- 4j": |Re| within 10 % of |0 + 4j| ("near": the approximately class)
+    assert abs(pitch.real) <= 0.1 * 4.0 and 3.0 < pitch.imag < 6.0
+    # "... representing the very lightly-damped pitch response": lightly damped is 0 < zeta < 0.1
+    # (tolerance.LIGHT_DAMPING); an unstable pair is not damped at all.  Ours, zeta = -0.0106, is not: the claim
+    # modes.pitch_lightly_damped differs, and a mode that passes as damped here must pass the thesis's words.
+    zeta = modes["pitch"].zeta
+    lightly_damped = 0 < zeta < LIGHT_DAMPING
+    assert lightly_damped == (pitch.real < 0 and zeta < LIGHT_DAMPING)
+    assert not lightly_damped and zeta == pytest.approx(-0.0106, abs=5e-4)
 
 
 def test_pitch_frequency_against_the_table(model):

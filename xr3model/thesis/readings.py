@@ -1,9 +1,30 @@
 """Calibration: the readings of the unclear or conflicting source (book page *Reading the source*), the thesis
-numbers each was chosen on, and the documented alternatives that :mod:`xr3model.study.sensitivity` re-runs."""
+numbers each was chosen on, and the documented alternatives that :mod:`xr3model.study.sensitivity` re-runs.
+
+**Which claims a reading calibrates** (issue 25, item 2; :func:`calibrated_by`).  A reading chosen by matching
+thesis numbers calibrates
+
+(a) the claims it was chosen on (``Reading.calibrated_on``), and every claim stating the same quantity
+    elsewhere or computed from it (listed there too: the step run's pitch-rate frequency, the pitch pair's
+    |λ| at the listing's speed, the flat tops that span the resonance's grid points, the pitch-node claims
+    built from the calibrated L/λ nodes);
+(b) where the quantity is the frequency of a mode (``Reading.mode``: I_yy sets the linear pitch frequency),
+    every claim that *locates* a maximum (a resonance or a node, :func:`xr3model.thesis.features.locus`)
+    within a quarter octave (:data:`~xr3model.thesis.tolerance.SEARCH`, the window every reduction searches)
+    of that mode's frequency at its speed, our |λ| at the chosen reading: the resonances at 10, 20, 30 kts
+    (3.45, 4.87, 6.58 rad/s), the 15-kt resonance at 4.10 rad/s in ahead and cross seas, the heave node of the
+    pitch resonance at L/λ ≈ 0.3;
+(c) every other statement of a feature (:mod:`xr3model.thesis.features`) that holds a calibrated claim: one
+    feature is one value, and it is calibrated whichever sentence names it.
+
+A reading chosen from the source's text or cards alone (the listing's speed card, the decibels printed in
+(V-3)) calibrates nothing; whether a claim *survives* the other reading is the sensitivity's question
+(:mod:`xr3model.study.sensitivity`), not calibration."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 @dataclass(frozen=True)
 class Reading:
@@ -19,12 +40,14 @@ class Reading:
     calibrated_on: tuple[str, ...] = ()
     alternatives: dict = field(default_factory=dict)
     parameter: str | None = None            # the CraftParams field that holds it (None: a formula in the code)
+    mode: str = ""                          # the mode whose frequency it sets (rule (b) of the module)
 
 
 _PITCH_FREQUENCY_CLAIMS = ("trim.omega_p_rad_s", "ahead.heave_peak_10kts", "ahead.heave_peak_30kts",
                            "ahead.heave_peak_30kts_alt", "ahead.pitch_peak_10kts", "ahead.pitch_flattening_20kts",
                            "ahead.pitch_resonance_20kts", "ahead.pitch_peak_30kts", "step.pitch_rate_frequency",
-                           "modes.pitch_imag",
+                           "modes.pitch_imag", "spectra.ahead_pitch_flat_top", "spectra.following_pitch_resonance",
+                           "nulls.pitch_node_in_pitch", "nulls.pitch_node_nearly_constant",
                            *(f"nulls.l_over_lambda_pitch_node_{v}kts" for v in (10, 20, 30)),
                            *(f"nulls.pitch_node_omega_i_{v}kts" for v in (10, 20, 30)))
 READINGS = (
@@ -35,7 +58,8 @@ READINGS = (
             "3.45/4.87/6.58 rad/s with 9620, 4.51/6.36/8.59 with the listings' 5620; the thesis quotes "
             "3.39/5.02 (4.68, 5.0 in Fig 19)/6.46. Every claim measuring the linear pitch frequency at those "
             "speeds is calibrated by it", _PITCH_FREQUENCY_CLAIMS,
-            {"I_yy = 5620 (listings 1-2)": {"iyy_slug_ft2": 5620.0}, "I_yy = 5020 (listing 3)": {"iyy_slug_ft2": 5020.0}}, parameter="iyy_slug_ft2"),
+            {"I_yy = 5620 (listings 1-2)": {"iyy_slug_ft2": 5620.0}, "I_yy = 5020 (listing 3)": {"iyy_slug_ft2": 5020.0}},
+            parameter="iyy_slug_ft2", mode="pitch"),
     Reading("C.G. position X_cg", "-0.125 ft (listings 1-2)", "at the true root (33.6 ft/s) draft 8.485 in, θ 1.186° with "
             "-.125; 8.364 in, 1.253° with the text's -.175 (table 8.497, 1.21)", ("trim.draft_in", "trim.theta_deg"),
             {"X_cg = -0.175 (ch. IV.B)": {"xcg_ft": -0.175}}, parameter="xcg_ft"),
@@ -61,6 +85,12 @@ READINGS = (
                                                                    "time_validation": {"listing_speed_kts": 20.0}},
          "the true root instead of the listing's iteration": {"claims": {"listing_source": "ours_root"},
                                                                "time_validation": {"listing_trim_method": "root"}}}),
+    Reading("start of the step run", "the residuals the listing's loop last computed (Z2DOT0=RES1/M, ALF0=RES2/IY "
+            "after the DO 10 loop)", "the listing sets the linear run's start accelerations from RES1, RES2 as the loop "
+            "left them: computed in its last pass at the point perturbed by 1 % in draft and θ, before that pass's "
+            "step (-10.29 lbf, -7.65 ft lbf at 33 ft/s), not at the final trim point the run starts from (+8.74 lbf, "
+            "+6.51 ft lbf); read from the listing's statements, not chosen on any claim", (),
+            {"the residuals at the final trim point": {"time_validation": {"listing_start": "trim point"}}}),
     Reading("decibels (V-3)", "10 log10 |H|", "printed in (V-3); the roll-offs of 12 dB per octave follow (in 20 log10 "
             "they would be 26)", (), {"20 log10 |H|": {"claims": {"db_factor": 20.0}}}),
     Reading("earlier model's sidewall (ch. II.C)", "the deadrise sections of ch. II.C", "the text names Gerba and Thaler's "
@@ -69,8 +99,23 @@ READINGS = (
 )
 
 
+#: The calibration rule's evaluation over every check (:func:`xr3model.thesis.calibration.calibrated`), set by
+#: :mod:`xr3model.thesis.checks` when it has gathered them (so that this module imports neither).
+_CALIBRATION: list = []
+
+
+def use_calibration(provider) -> None:
+    """Register the function that evaluates the rule over the checks (called once, by ``thesis.checks``)."""
+    _CALIBRATION[:] = [provider]
+    calibrated_by.cache_clear()
+
+
+@lru_cache(maxsize=1)
 def calibrated_by() -> dict[str, list[str]]:
-    """Claim key → the readings chosen on it."""
+    """Claim key → the readings that calibrate it, by rules (a), (b) and (c) of the module
+    (:mod:`xr3model.thesis.calibration`); only rule (a) until the checks are gathered."""
+    if _CALIBRATION:
+        return _CALIBRATION[0]()
     out: dict[str, list[str]] = {}
     for r in READINGS:
         for key in r.calibrated_on:

@@ -178,3 +178,81 @@ def encounter_at(omega_i: float, speed_kts: float, ds, reading, heading_deg: flo
 def incident_at(omega_e: float, speed_kts: float, ds, reading) -> float:
     """ω_i: (V-8) inverted, ahead seas, at the thesis's ω_e."""
     return float(incident_ahead(omega_e, speed_kts))
+
+
+# ======================================================================================================
+# Judged as the thesis's grid printed it (issue 25, item 4)
+# ======================================================================================================
+@dataclass(frozen=True)
+class GridReading:
+    """Our extremum as the thesis's grid shows it: the grid point (in the claim's coordinate), whether it
+    prints as the thesis's number, and what was seen."""
+
+    value: float
+    holds: bool
+    text: str
+
+
+def grid_extremum(ds, var, target, kind, axis: Axis, span=None, branch=None, db_factor: float = 10.0, **sel):
+    """The thesis's grid point that shows our extremum near ``target``: our response sampled at the grid
+    points (:func:`on_grid`), its interior local minima (``kind="min"``) or maxima within a quarter octave of
+    ``target`` in the claim's coordinate, the deepest (against the highest sample within half an octave on
+    either side) or the highest; (x, depth in dB) or None when the grid shows none."""
+    x, y = on_grid(ds, var, axis, span, branch, db_factor, **sel)
+    lo, hi = sorted([target / SEARCH, target * SEARCH])
+    idx = [i for i in local_extremum_indices(y, kind) if lo <= x[i] <= hi]
+    if not idx:
+        return None
+    ax = np.abs(x)
+
+    def depth(i):
+        left = (ax >= ax[i] / PROMINENCE_WINDOW) & (ax <= ax[i])
+        right = (ax >= ax[i]) & (ax <= ax[i] * PROMINENCE_WINDOW)
+        if kind == "min":
+            return min(y[left].max(), y[right].max()) - y[i]
+        return y[i] - max(y[left].min(), y[right].min())
+    best = max(idx, key=depth) if kind == "min" else max(idx, key=lambda i: y[i])
+    return float(x[best]), float(depth(best))
+
+
+def printed_like(x: float, printed: str) -> str:
+    """``x`` truncated to the printed number's digits, as the thesis's printout prints (3.3979 → "3.39")."""
+    from xr3model.thesis.tolerance import digit_unit
+    u = digit_unit(printed)
+    if not u:
+        return f"{x:.4g}"
+    decimals = max(0, -int(round(math.log10(u))))
+    t = math.trunc(x / u) * u
+    return f"{t:.{decimals}f}"
+
+
+def judge_on_grid(ds, reading, claim, axis: Axis, var, target, kind, span=None, branch=None, **sel) -> GridReading:
+    """Item 4's rule: our extremum on the thesis's grid (:func:`grid_extremum`) reproduces the printed number
+    when its grid point prints as it (truncated as the printout, or rounded as the prose: the digits'
+    interval, :func:`~xr3model.thesis.tolerance.digits_interval`); where no grid point prints as it (the
+    thesis read it between two, 20.0 on 19.33 … 20.62), when our grid point is one of the two either side.
+    The grid must *show* the extremum: deeper (higher) than the 3 dB margin against its samples within half an
+    octave, since a curve that varies by no more is flat by the same rule (:data:`DB_MARGIN`); a 0.4 dB bump of
+    the samples is no node the thesis could have printed."""
+    from xr3model.thesis.tolerance import digit_unit, digits_interval
+    found = grid_extremum(ds, var, target, kind, axis, span, branch, reading.db_factor, **sel)
+    word = "null" if kind == "min" else "peak"
+    if found is None:
+        return GridReading(float("nan"), False, f"the thesis's grid shows no {word} within a quarter octave of {target:g}")
+    g, deep = found
+    d_lo, d_hi = digits_interval(claim.value, claim.printed)
+    images = np.sort(axis.forward(axis.grid.points()))
+    printing = images[(images >= d_lo) & (images <= d_hi)] if digit_unit(claim.printed) else images[:0]
+    if len(printing):
+        ok = bool(d_lo <= g <= d_hi) and deep > DB_MARGIN
+        text = (f"on the thesis's grid our {word} is at the grid point {g:.5g}, printed {printed_like(g, claim.printed)} "
+                f"(thesis {claim.printed}; {deep:.1f} dB on the grid)")
+    else:
+        below, above = images[images <= claim.value], images[images >= claim.value]
+        either = [v for v in (below[-1] if len(below) else None, above[0] if len(above) else None) if v is not None]
+        ok = any(abs(g - v) <= 1e-9 * max(1.0, abs(v)) for v in either) and deep > DB_MARGIN
+        text = (f"on the thesis's grid our {word} is at the grid point {g:.5g}; no grid point prints {claim.printed}, "
+                f"read between {' and '.join(f'{v:.4g}' for v in either)} ({deep:.1f} dB on the grid)")
+    if deep <= DB_MARGIN:
+        text += ": not shown (no deeper than the 3 dB margin on the grid)"
+    return GridReading(g, ok, text)

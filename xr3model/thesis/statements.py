@@ -386,7 +386,7 @@ NULLS = {   # ch. V.E.1 and V.E.1.d: the nulls and nodes against incident freque
 
 # --- ch. V.E.1, the non-linear mode the thesis saw in Loads and Motions ----------------------------------
 NONLINEAR_MODE = {
-    "lock_frequency": _n("4", "rad s-1", "ch. V.E.1", _V1e, "lm_grid"),
+    "lock_frequency": _n("4", "rad s-1", "ch. V.E.1", _V1e, "lm_grid", "other model"),   # "The Loads and Motions studies also demonstrate ..."
     "amplitude_threshold": Claim(0.1, "ft", "ch. V.E.1", "For small wave amplitudes, less than .1 ft, the Loads and "
                                  "Motions resonant pitch frequency varies with craft speed in nearly an identical manner "
                                  "with the linear system"),
@@ -436,8 +436,9 @@ _VIIB2 = ("The practical problems involved in the implementation of a test-bed r
           "do not appear to be severe, aside from the physical installation of a suitable set of stern-plane control "
           "surfaces")
 RIDE_CONTROL = {
-    "pitch_acceleration_ratio": Claim(0.10, "1", _VIIB + " (citing ref [9])", _VIIB1, "ten percent", "words"),
-    "not_severe": _w(_VIIB, _VIIB2),
+    # ch. VII.B reports ref [9]'s controller ("An example ... may be seen in ref [9], in which ..."): not this model's result
+    "pitch_acceleration_ratio": Claim(0.10, "1", _VIIB + " (citing ref [9])", _VIIB1, "ten percent", "words", "other model"),
+    "not_severe": _w(_VIIB + " (of ref [9]'s system)", _VIIB2, "other model"),
 }
 
 def loads_and_motions_step():

@@ -24,6 +24,21 @@ APPROX = 0.10
 SIGNIFICANT = APPROX
 #: "lightly damped": a stable mode (ζ > 0) with ζ < 0.1 (the amplitude falls by less than half per cycle).
 LIGHT_DAMPING = 0.1
+#: Yes/no comparisons carry a margin from the source (issue 25, item 5), written once:
+#: a level is *smaller* (*lower*) than another by more than DB_MARGIN (within 3 dB the thesis calls two curves in
+#: agreement); a slope is *steeper* (*more shallow*) by more than DB_MARGIN per octave (3 dB over the octave a
+#: slope is fitted on); a resonance is *sharper* (*markedly peaked* against *relatively flat*) when its 3 dB width
+#: is narrower by more than one step of the sweep the thesis saw it on (:func:`width_margin`: its 3 dB points are
+#: grid points, so a width is known to one step), e.g. a width ratio of 0.99995 is not "sharper".
+LEVEL_MARGIN_DB = DB_MARGIN
+SLOPE_MARGIN_DB_PER_OCTAVE = DB_MARGIN
+
+
+def width_margin(grid) -> float:
+    """One step of a 51-point sweep in ln ω: the resolution of a relative 3 dB width seen on it."""
+    return 2 * grid.half_step
+
+
 #: Where a feature is looked for: within a quarter octave of the thesis's number (wider than every
 #: tolerance band; nearer features of the same kind cannot be confused with it).
 SEARCH = 2 ** 0.25
@@ -149,7 +164,12 @@ TOLERANCE_CLASSES = {c.name: c for c in (
                    "point that shows it: ±ln(25)/100 = ±0.0322 in ln ω_e (+3.27 %, −3.17 %). A claim in ω_i or L/λ carries the same "
                    "half step through (V-8) and (V-6) at its speed. The grid points consistent with the printed "
                    "digits are the candidates; a number no grid point prints (20.0) was read between two of "
-                   "them, and its digits' interval is widened by half a step."),
+                   "them, and its digits' interval is widened by half a step. A null or peak of our model located on the sweep "
+                   "is judged as the thesis's grid printed it (issue 25): our response sampled at the same grid points, "
+                   "the extremum the samples show (deeper than the 3 dB margin, else the grid shows none), its grid "
+                   "point printed truncated as the printout did and compared digit for digit (a number no grid point "
+                   "prints: our grid point must be one of the two either side); the continuous curve's value is "
+                   "shown beside it and the band above describes it."),
     ToleranceClass("grid_vi", band_grid,
                    "Ch. VI's linear spectra at 15 kts use the same 51-point sweep from 0.1 to 7.85 rad/s (ch. "
                    "VI.C.2.a), in ω_e for ahead and cross seas and in ω_i for following seas (the top, 7.85, "
@@ -184,7 +204,9 @@ TOLERANCE_CLASSES = {c.name: c for c in (
                    "minimum (maximum) of the response in dB; it is sharp, distinct, pronounced or significant when "
                    "deeper than 3 dB against the highest (lowest) point within half an octave on either side; "
                    "'flat' is a variation of at most 3 dB; 'slightly' at most 3 dB; 'lightly damped' is "
-                   "0 < ζ < 0.1; 'significantly' more than 10 %. Shape statements are judged on our response "
+                   "0 < ζ < 0.1; 'significantly' more than 10 %; 'smaller' (a level) by more than 3 dB; 'steeper' or "
+                   "'more shallowly' (a slope) by more than 3 dB per octave; 'sharper' or 'markedly peaked' (a 3 dB width) "
+                   "narrower by more than one step of the sweep, whose grid points bound what the thesis saw of it. Shape statements are judged on our response "
                    "sampled at the thesis's own grid points (what the thesis could see); locations on the "
                    "continuous response with the grid's half step."),
 )}

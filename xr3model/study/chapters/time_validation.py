@@ -3,7 +3,18 @@ non-linear against the Loads and Motions series of the first listing.
 
 Two runs: the craft's own (``speed_kts``, 20 kts = 33.6 ft/s, from the trim ``trim_method``), and the
 listing's (``listing_*`` variables): its card ``V=33.`` ft/s (``listing_speed_kts``) from the listing's
-own 250-pass iteration, whose residuals start the linear model's accelerations, as the thesis ran it."""
+own 250-pass iteration, whose residuals start the linear model's accelerations, as the thesis ran it.
+
+**The start of the listing's linear run** (``listing_start``; issue 25, item 6).  After its trim loop the listing
+sets ``Z2DOT0=RES1/M`` and ``ALF0=RES2/IY`` ("ADD ANY REMAINING RESIDUALS TO ACCELERATION TERMS") from RES1 and
+RES2 as the loop last computed them: inside its last pass, at the point perturbed in draft and then in θ (1 %
+each) before that pass's Bairstow step, not at the point the step leads to, where the run starts.  At the
+listing's 33 ft/s those residuals are −10.29 lbf and −7.65 ft lbf; at the final trim point, +8.74 lbf and
++6.51 ft lbf (the table's "residuals on the order of ten lbf").  ``"listing"`` (the default) starts the linear
+model's z̈ and α from the former, read from the listing: the linear response to the difference of the two
+start accelerations is added to the run from the trim point (the model is linear); ``"trim point"`` starts
+them from the residuals at the final trim point (the chapter's run before issue 25, an alternative of
+*Reading the source*).  The non-linear run is the physics from the trim point either way."""
 
 from __future__ import annotations
 
@@ -35,6 +46,10 @@ class Settings(StudySettings):
                                        "V 33. ft/s, 19.64 kts)", lo=0.0, hi=60.0)
     listing_trim_method: str = setting("thesis", "", "the trim of the listing_* run (the listing's own iteration)",
                                        choices=("root", "thesis"))
+    listing_start: str = setting("listing", "", "the residuals that start the listing_* linear run's accelerations "
+                                 "(the listing's Z2DOT0 and ALF0): as the listing last computed them, at the perturbed "
+                                 "point of its loop's last pass, or at the final trim point",
+                                 choices=("listing", "trim point"))
 
     def check(self):
         if self.dt_s > self.t_end_s:
@@ -53,8 +68,42 @@ def with_loads_and_motions(ds: xr.Dataset) -> xr.Dataset:
     return ds
 
 
-def _trimmed_run(p: CraftParams, s: Settings, trim_method: str) -> xr.Dataset:
+def last_loop_residuals(p: CraftParams) -> np.ndarray:
+    """RES1, RES2 as the listing's trim loop last computes them: in its last (250th) pass, at the point
+    perturbed by 1 % in draft and then in θ, before that pass's step (lbf, ft lbf)."""
+    from xr3model.model import plenum
+    from xr3model.model import trim as trim_loop
+    pbbar = float(plenum.equilibrium_pressure(p))
+    (ld, th), _ = trim_loop._solve_thesis(p, pbbar, iterations=249)     # the loop up to its last pass
+    ld += 0.01 * ld or 0.001
+    th += 0.01 * th or 0.001
+    return np.asarray(trim_loop.residuals(p, pbbar, ld, th), dtype=float)
+
+
+def _listing_start(r, p: CraftParams, s: Settings):
+    """The run ``r`` with its linear series started from the loop's last residuals (:func:`last_loop_residuals`)
+    instead of those at the trim point: the linear response to the difference of the start accelerations,
+    z̈0 by ΔRES1/M (M after the step, as the run's) and α0 by ΔRES2/IY, added (the model is linear)."""
+    import dataclasses
+
+    import control
+    after = p.replace(weight_lbf=p.weight_lbf - s.wstep_lbf)
+    last = last_loop_residuals(p)
+    d_force, d_moment = last[0] - r.op.residual_force_lbf, last[1] - r.op.residual_moment_ft_lbf
+    dx = np.zeros(9)
+    dx[2], dx[5] = d_force * after.g_ft_s2 / after.weight_lbf, d_moment / after.iyy_slug_ft2
+    z, _, z2dot, theta, omega, _, pbbar, _, _ = control.initial_response(r.model.thesis_statespace(), r.time_s, dx).outputs
+    lin = dict(r.linear)
+    lin.update(pbbar_lbf_ft2=lin["pbbar_lbf_ft2"] + pbbar, z2dot_ft_s2=lin["z2dot_ft_s2"] + z2dot,
+               draft_in=lin["draft_in"] + 12.0 * z, omega_deg_s=lin["omega_deg_s"] + np.degrees(omega),
+               theta_deg=lin["theta_deg"] + np.degrees(theta))
+    return dataclasses.replace(r, linear=lin), last
+
+
+def _trimmed_run(p: CraftParams, s: Settings, trim_method: str, start: str = "trim point") -> xr.Dataset:
     r = weight_step(p, wstep_lbf=s.wstep_lbf, t_end_s=s.t_end_s, dt_s=s.dt_s, trim_method=trim_method)
+    if start == "listing" and trim_method == "thesis":
+        r, _ = _listing_start(r, p, s)
     modes = {m.name: m.eigenvalue for m in r.model.modes()}
     lam = np.array([modes.get(n, np.nan) for n in MODES], dtype=complex)
     ds = with_loads_and_motions(step_dataset(r)).assign(
@@ -67,7 +116,7 @@ def _trimmed_run(p: CraftParams, s: Settings, trim_method: str) -> xr.Dataset:
 def listing_run(p: CraftParams, s: Settings) -> xr.Dataset:
     """The run as the listing made it: at ``s.listing_speed_kts`` from ``s.listing_trim_method``, every
     variable prefixed ``listing_`` (the Loads and Motions series are the same)."""
-    ds = _trimmed_run(p.replace(speed_kts=float(s.listing_speed_kts)), s, s.listing_trim_method)
+    ds = _trimmed_run(p.replace(speed_kts=float(s.listing_speed_kts)), s, s.listing_trim_method, s.listing_start)
     ds = ds.rename({v: f"listing_{v}" for v in ds.data_vars})
     return ds.assign(listing_speed_ft_s=FPS_PER_KNOT * float(s.listing_speed_kts))
 

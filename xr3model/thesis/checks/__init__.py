@@ -21,11 +21,17 @@ import xarray as xr
 
 from xr3model.thesis.checks import (bode_ahead, describing_function, pitch_spectra, ride_control, root_locus, time_validation,
                                     trim_table, wavelength_nulls)
-from xr3model.thesis.evaluate import COLUMNS, STATUSES, Check, Result, counts, evaluate_check, headline, name_siblings
+from xr3model.thesis.evaluate import COLUMNS, STATUSES, Check, Result, counts, evaluate_check, name_siblings
+from xr3model.thesis import calibration as _calibration
+from xr3model.thesis import evaluate as _evaluate
+from xr3model.thesis import features as _features
+from xr3model.thesis import readings as _readings
+from xr3model.thesis import reductions as _reductions
 from xr3model.thesis.readings import CHOSEN, ChecksReading
 
 __all__ = ["CHECKS", "COLUMNS", "STATUSES", "Check", "Result", "counts", "evaluate_check", "headline", "studies", "table",
-           "sensitivity_text", "SENSITIVITY_FILE", "SENSITIVITY_SKIP"]
+           "sensitivity_text", "SENSITIVITY_FILE", "SENSITIVITY_SKIP", "features", "stored_sensitivity", "grid_reading",
+           "headline_counts"]
 
 #: Every check, chapter by chapter (the order of the claims table).
 CHECKS: list[Check] = [*trim_table.CHECKS, *root_locus.CHECKS, *describing_function.CHECKS, *time_validation.CHECKS,
@@ -35,6 +41,52 @@ CHECKS: list[Check] = [*trim_table.CHECKS, *root_locus.CHECKS, *describing_funct
 SENSITIVITY_FILE = "data/claims_sensitivity.csv"
 #: Studies the sensitivity run leaves out: minutes per run (their claims' sensitivity reads "not computed").
 SENSITIVITY_SKIP = ("describing_function",)
+
+
+def features() -> dict[str, str]:
+    """Claim key → the feature it names (:mod:`xr3model.thesis.features`: counted once however many
+    sentences name it)."""
+    return dict(_feature_map())
+
+
+@lru_cache(maxsize=1)
+def _feature_map() -> tuple:
+    return tuple(_features.group(CHECKS, lambda c: c.claim.kind).items())
+
+
+_readings.use_calibration(lambda: _calibration.calibrated(CHECKS, features()))
+
+
+def grid_reading(c: Check, ds: xr.Dataset, reading: ChecksReading = CHOSEN):
+    """Item 4: a claim located on one of the thesis's sweeps (a ``grid_v``/``grid_vi`` claim of the model whose
+    reduction locates a null or a peak, :func:`xr3model.thesis.features.locus`) is judged on our response
+    sampled at the thesis's own grid points (:func:`xr3model.thesis.reductions.judge_on_grid`); None for any
+    other claim."""
+    import inspect
+    if c.axis is None or not c.claim.resolution.startswith("grid") or _features.locus(c) is None or c.claim.kind != "model":
+        return None
+    f = c.ours
+    defaults = {k: v.default for k, v in inspect.signature(f.func).parameters.items() if v.default is not inspect.Parameter.empty}
+    kw = {**defaults, **f.keywords}
+    var, target, speed = f.args[:3]
+    kind = "max" if f.func is _reductions.resonance else kw.get("kind", "min")
+    try:
+        with np.errstate(all="ignore"):
+            return _reductions.judge_on_grid(ds, reading, c.claim, c.axis, var, target, kind, kw.get("span"),
+                                             kw.get("branch"), speed_kts=speed, heading_deg=kw.get("heading", 180.0))
+    except (KeyError, ValueError, IndexError, AttributeError):
+        return None
+
+
+def headline_counts(t: pd.DataFrame, sensitivity: pd.DataFrame | None = None) -> _evaluate.Headline:
+    """:func:`xr3model.thesis.evaluate.headline_counts` with the stored sensitivity table (the book's run) unless
+    another is given."""
+    return _evaluate.headline_counts(t, stored_sensitivity() if sensitivity is None else sensitivity)
+
+
+def headline(t: pd.DataFrame, sensitivity: pd.DataFrame | None = None) -> str:
+    """The headline sentence (:func:`headline_counts`)."""
+    return headline_counts(t, sensitivity).sentence
 
 
 def studies(checks: list[Check] = CHECKS) -> list[str]:
@@ -48,22 +100,49 @@ def table(ds: xr.Dataset, study: str, reading: ChecksReading = CHOSEN, checks: l
     other model) and sensitivity (for a claim that differs: the alternative readings that would make it
     hold and what they would break, from the stored sensitivity table)."""
     chosen = [c for c in (CHECKS if checks is None else checks) if c.study == study]
-    rows = [evaluate_check(c, ds, reading) for c in chosen]
+    rows = [evaluate_check(c, ds, reading, grid_reading) for c in chosen]
     name_siblings(rows, chosen)
     sens = sensitivity_text()
+    feature = features() if checks is None else _features.group(chosen, lambda c: c.claim.kind)
     for r in rows:
-        r["sensitivity"] = sens.get(r["key"], "not computed") if r["status"] == "differs" else ""
+        r["feature"] = feature.get(r["key"], r["key"])
+        r["sensitivity"] = sensitivity_for(r["key"], sens) if r["status"] == "differs" else ""
     return pd.DataFrame(rows, columns=COLUMNS).set_index("key").drop(columns="study")
+
+
+def sensitivity_for(key: str, sens: dict[str, str]) -> str:
+    """The sensitivity text of a claim that differs: the stored one, or what says why there is none (a claim
+    of a study the sensitivity run leaves out; a claim that holds in the run the table was computed for)."""
+    if key in sens:
+        return sens[key]
+    if key in _SKIPPED_KEYS():
+        return f"not computed (its study takes minutes per run: {', '.join(SENSITIVITY_SKIP)})"
+    return ("holds in the run the sensitivity was computed for (the thesis defaults, the book's run): "
+            "no alternative stored for this run")
+
+
+@lru_cache(maxsize=1)
+def _SKIPPED_KEYS() -> frozenset:
+    return frozenset(c.key for c in CHECKS if c.study in SENSITIVITY_SKIP)
+
+
+@lru_cache(maxsize=1)
+def stored_sensitivity() -> pd.DataFrame:
+    """The stored sensitivity table (empty without one): reading, alternative, key, status, ours."""
+    try:
+        text = resources.files("xr3model").joinpath(SENSITIVITY_FILE).read_text()
+    except FileNotFoundError:
+        return pd.DataFrame(columns=["reading", "alternative", "key", "status", "ours"])
+    return pd.read_csv(StringIO(text))
 
 
 @lru_cache(maxsize=1)
 def sensitivity_text() -> dict[str, str]:
-    """Claim key → which single alternative reading would make it hold and what that would break."""
-    try:
-        text = resources.files("xr3model").joinpath(SENSITIVITY_FILE).read_text()
-    except FileNotFoundError:
+    """Claim key → which single alternative reading would make it hold and what that would break (only the
+    claims that differ in the stored run, and the consistency checks)."""
+    s = stored_sensitivity()
+    if s.empty:
         return {}
-    s = pd.read_csv(StringIO(text))
     base = s[s.reading == "chosen"].set_index("key")
     kinds = {c.key: c.kind for c in CHECKS}
     out = {}
@@ -71,8 +150,6 @@ def sensitivity_text() -> dict[str, str]:
     for c in CHECKS:
         if c.kind == "consistency":
             out[c.key] = "the thesis's own arithmetic: no reading of ours enters"
-        elif c.key not in base.index:
-            out[c.key] = f"not computed ({c.study} takes minutes per run; see its chapter)"
     for key in base.index:
         if base.status.get(key) != "differs" or kinds.get(key) == "consistency":
             continue

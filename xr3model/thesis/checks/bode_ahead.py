@@ -15,7 +15,7 @@ from xr3model.thesis.evaluate import Check, Result
 from xr3model.thesis.grids import G_THESIS, GRID_V, SPAN_V, ahead_axis, omega_i_range
 from xr3model.thesis.reductions import (curve, encounter_at, extrema, feature, flat_top, incident_at, null, on_grid, quoted,
                                         resonance, sharp, wavelength_at)
-from xr3model.thesis.tolerance import DB_MARGIN, PROMINENCE_WINDOW
+from xr3model.thesis.tolerance import DB_MARGIN, LEVEL_MARGIN_DB, PROMINENCE_WINDOW, SLOPE_MARGIN_DB_PER_OCTAVE
 
 STUDY = "bode_ahead"
 AHEAD = dict(heading_deg=180.0)
@@ -50,13 +50,15 @@ def steeper_from_peak(ds, reading):
     e = _resonance(ds, reading, "pitch", 5.0, 20.0)
     x, y = curve(ds, "pitch", e.x, 3.0 * e.x, db_factor=reading.db_factor, speed_kts=20.0, **AHEAD)
     first, then = slope_per_octave(x, y, e.x, 1.5 * e.x), slope_per_octave(x, y, 1.5 * e.x, 3.0 * e.x)
-    return Result(first - then, first < then, f"{first:.1f} dB/octave from the peak to 1.5×, then {then:.1f}")
+    return Result(first - then, first < then - SLOPE_MARGIN_DB_PER_OCTAVE,
+                  f"{first:.1f} dB/octave from the peak to 1.5×, then {then:.1f} (steeper: by more than 3 dB/octave)")
 
 
 def heave_shallower(ds, reading):
     """At 30 kts heave rolls off less steeply than pitch."""
     h, p = rolloff("heave", 6.45, 30.0, ds, reading).value, rolloff("pitch", 6.46, 30.0, ds, reading).value
-    return Result(h - p, abs(h) < abs(p), f"heave {h:.1f}, pitch {p:.1f} dB/octave")
+    return Result(h - p, abs(h) < abs(p) - SLOPE_MARGIN_DB_PER_OCTAVE,
+                  f"heave {h:.1f}, pitch {p:.1f} dB/octave (more shallowly: by more than 3 dB/octave)")
 
 
 def pitch_decreases_below(ds, reading):
@@ -81,7 +83,8 @@ def pitch_peak_smaller(v_hi, v_lo, ds, reading):
     """The pitch resonance is lower at ``v_hi`` than at ``v_lo``."""
     a = _resonance(ds, reading, "pitch", PITCH_RESONANCE[v_hi], v_hi).y
     b = _resonance(ds, reading, "pitch", PITCH_RESONANCE[v_lo], v_lo).y
-    return Result(a - b, a < b, f"pitch peak {a:.2f} dB at {v_hi:g} kts, {b:.2f} dB at {v_lo:g} kts")
+    return Result(a - b, a < b - LEVEL_MARGIN_DB, f"pitch peak {a:.2f} dB at {v_hi:g} kts, {b:.2f} dB at {v_lo:g} kts "
+                  "(smaller: by more than 3 dB)")
 
 
 def pitch_flattening(ds, reading):

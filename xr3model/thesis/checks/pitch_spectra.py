@@ -11,9 +11,9 @@ from xr3model.params import FPS_PER_KNOT
 from xr3model.thesis import statements
 from xr3model.thesis.evaluate import Check, Result
 from xr3model.thesis.grids import G_THESIS, GRID_VI, GRID_VI_FOLLOWING, SPAN_VI, Axis, encounter
-from xr3model.thesis.reductions import (encounter_at, extrema, feature, flat_top, null, on_grid, quoted, resonance, sharp,
+from xr3model.thesis.reductions import (curve, encounter_at, extrema, feature, flat_top, null, on_grid, quoted, resonance, sharp,
                                         significant_extrema, wavelength_at, width_3db)
-from xr3model.thesis.tolerance import APPROX, DB_MARGIN, digits_interval
+from xr3model.thesis.tolerance import APPROX, DB_MARGIN, digits_interval, width_margin
 
 STUDY = "pitch_spectra"
 V15 = 15.0
@@ -45,13 +45,27 @@ def no_nodes_or_nulls(var, heading, axis, span, at_resonance: float, ds, reading
 
 
 def sharper(var_a, head_a, target_a, var_b, head_b, target_b, ds, reading):
-    """The resonance of ``var_a`` is narrower at 3 dB (relative to its frequency) than that of ``var_b``."""
+    """The resonance of ``var_a`` is narrower at 3 dB (relative to its frequency) than that of ``var_b``, by more
+    than one step of the thesis's sweep (:func:`~xr3model.thesis.tolerance.width_margin`)."""
     db = reading.db_factor
     ea = feature(ds, var_a, target_a, "max", "omega_e", SPAN_VI, db_factor=db, speed_kts=V15, heading_deg=head_a)
     eb = feature(ds, var_b, target_b, "max", "omega_e", SPAN_VI, db_factor=db, speed_kts=V15, heading_deg=head_b)
     wa = width_3db(ds, var_a, ea.x, db_factor=db, speed_kts=V15, heading_deg=head_a)
     wb = width_3db(ds, var_b, eb.x, db_factor=db, speed_kts=V15, heading_deg=head_b)
-    return Result(wa / wb, wa < wb, f"3 dB width {100 * wa:.1f} % against {100 * wb:.1f} % of the peak frequency")
+    margin = width_margin(GRID_VI)
+    return Result(wa / wb, wb - wa > margin, f"3 dB width {100 * wa:.2f} % against {100 * wb:.2f} % of the peak frequency; "
+                  f"sharper only if narrower by more than one step of the thesis's sweep, {100 * margin:.2f} %")
+
+
+def rise_onset(var, ds, reading):
+    """Ahead, where the resonant rise of ``var`` starts: its lowest point from the sweep's bottom to the resonance
+    near 4.26 rad/s (on the continuous curve)."""
+    res = feature(ds, var, 4.26, "max", "omega_e", SPAN_VI, db_factor=reading.db_factor, speed_kts=V15, heading_deg=180.0)
+    top = 4.26 if res is None else res.x
+    x, y = curve(ds, var, SPAN_VI[0], top, db_factor=reading.db_factor, speed_kts=V15, heading_deg=180.0)
+    i = int(np.argmin(y))
+    return Result(float(x[i]), None, f"our {var.replace('_', ' ')} is lowest at {x[i]:.3g} rad/s below the resonance at "
+                  f"{top:.3g} and rises from there ({y[0] - y[i]:+.1f} dB from {x[0]:.2g} to it)")
 
 
 def no_peak_near_5_25(ds, reading):
@@ -74,12 +88,6 @@ def _following_grid(ds, reading, var):
 
 def _following_resonance(ds, reading, var):
     return feature(ds, var, -4.11, "max", "omega_e", SPAN_OVERRUN, OVERRUN, reading.db_factor, speed_kts=V15, heading_deg=0.0)
-
-
-def following_resonance(ds, reading):
-    """The pitch resonance on the overrunning branch, near -4.11 rad/s."""
-    e = _following_resonance(ds, reading, "pitch")
-    return Result(float("nan")) if e is None else Result(e.x)
 
 
 def following_rolloff(ds, reading):
@@ -148,8 +156,9 @@ CHECKS = (
     Check("spectra.ahead_pitch_rate_sharper", _S["ahead_pitch_rate_sharper"], STUDY,
           partial(sharper, "pitch_rate", 180.0, 4.26, "pitch", 180.0, 4.26)),
     Check("spectra.ahead_pitch_rate_rise", _S["ahead_pitch_rate_rise"], STUDY,
-          partial(null, "pitch_rate", 2.0, V15, span=SPAN_VI),
-          note="the onset of the resonant rise: the pitch rate's minimum below resonance"),
+          partial(rise_onset, "pitch_rate"),
+          note="the onset of the resonant rise: the pitch rate's lowest point below resonance (where our curve "
+               "turns from falling to rising; a curve rising from lower down differs, it does not go unfound)"),
     Check("spectra.ahead_pitch_rate_no_peak_5_25", _S["ahead_pitch_rate_no_peak_5_25"], STUDY, no_peak_near_5_25),
     Check("spectra.ahead_no_nodes_or_nulls", _S["ahead_no_nodes_or_nulls"], STUDY,
           partial(no_nodes_or_nulls, "pitch", 180.0, AX_AHEAD, SPAN_VI, 4.26),
@@ -174,7 +183,9 @@ CHECKS = (
     Check("spectra.cross_pitch_rate_null", _S["cross_pitch_rate_null"], STUDY,
           partial(null, "pitch_rate", 3.5, V15, heading=90.0, span=SPAN_VI), axis=AX_CROSS, feature="cross pitch null"),
     # ---- following seas --------------------------------------------------------------------------------
-    Check("spectra.following_pitch_resonance", _S["following_pitch_resonance"], STUDY, following_resonance, axis=AX_FOLLOWING),
+    Check("spectra.following_pitch_resonance", _S["following_pitch_resonance"], STUDY,
+          partial(null, "pitch", -4.11, V15, heading=0.0, span=SPAN_OVERRUN, kind="max", branch=OVERRUN), axis=AX_FOLLOWING,
+          note="the pitch resonance on the overrunning branch (ω_e < 0)"),
     Check("spectra.following_sharp_rolloff", _S["following_sharp_rolloff"], STUDY, following_rolloff,
           note="the overrunning branch, from its low-frequency end to -0.25 rad/s: a fall of more than 3 dB"),
     Check("spectra.following_flat", _S["following_flat"], STUDY, following_flat,

@@ -10,7 +10,7 @@ import numpy as np
 from xr3model.series import crossing_frequency, decay, half_cycles
 from xr3model.thesis import statements
 from xr3model.thesis.evaluate import Check, Result
-from xr3model.thesis.tolerance import SIGNIFICANT
+from xr3model.thesis.tolerance import APPROX, SIGNIFICANT
 
 STUDY = "time_validation"
 NO_LM_SERIES = "the listing prints no Loads and Motions P̄b or C.G.-acceleration series (only LDI, TH1)"
@@ -93,9 +93,19 @@ def draft_tends_lower(ds, reading):
     return Result(d_lin - d_lm, d_lin < d_lm, f"change over the run: linear {d_lin:+.4f} in, Loads and Motions {d_lm:+.4f} in")
 
 
-def pitch_rate_ratio(ds, reading) -> float:
-    """Largest |ω| of the linear run over the largest |d TH1/dt|."""
-    return largest("omega_deg_s", ds, reading) / float(np.nanmax(np.abs(listing_series(ds, "lm_omega_deg_s").values)))
+def pitch_rate_ratio(ds, reading):
+    """'A pitch rate of approximately twice the magnitude' (Fig 11, two curves): the linear run's pitch rate against
+    d TH1/dt of Loads and Motions by three measures of magnitude over the times both print: the largest |ω|,
+    the peak-to-peak swing and the RMS about the mean.  It holds when each is approximately 2 (±10 %); the
+    value is the ratio of the largest values."""
+    lin, lm = listing_series(ds, "omega_deg_s").values, listing_series(ds, "lm_omega_deg_s").values
+    ok = np.isfinite(lin) & np.isfinite(lm)
+    a, b = lin[ok], lm[ok]
+    ratios = {"largest |ω|": np.abs(a).max() / np.abs(b).max(), "peak to peak": np.ptp(a) / np.ptp(b),
+              "RMS about the mean": np.std(a) / np.std(b)}
+    holds = all(abs(r / 2.0 - 1) <= APPROX for r in ratios.values())
+    return Result(float(ratios["largest |ω|"]), bool(holds), "linear over Loads and Motions: " + ", ".join(
+        f"{k} {v:.2f}" for k, v in ratios.items()) + " (each approximately 2, ±10 %?)")
 
 
 _RUN = "ours: the linear model run as the listing, at 33 ft/s from its own trim iteration"
@@ -114,7 +124,8 @@ CHECKS = (
     Check("step.draft_tends_lower", _T["draft_tends_lower"], STUDY, draft_tends_lower, note=_RUN),
     Check("step.draft_error", _T["draft_error"], STUDY, partial(largest, "err_lm_draft_pct", per=100), note=_RUN),
     Check("step.pitch_rate_ratio", _T["pitch_rate_ratio"], STUDY, pitch_rate_ratio,
-          note=_RUN + "; largest |ω| linear over largest |d TH1/dt|"),
+          criterion="largest |ω|, peak-to-peak and RMS ratios each approximately 2 (±10 %)",
+          note=_RUN + "; linear ω against d TH1/dt"),
     Check("step.pitch_less_damped", _T["pitch_less_damped"], STUDY, pitch_less_damped, note=_RUN),
     Check("step.pitch_greater", _T["pitch_greater"], STUDY, pitch_greater, note=_RUN),
     Check("step.pitch_initial_down", _T["pitch_initial_down"], STUDY, pitch_initial_down, note=_RUN),

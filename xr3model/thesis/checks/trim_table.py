@@ -90,6 +90,8 @@ def pitch_lightly_damped(ds, reading):
     return Result(z, 0 < z < LIGHT_DAMPING, f"pitch ζ = {z:+.4f} at 20 kts" + ("" if z > 0 else ": unstable, not damped"))
 
 
+#: One eigenvalue, one feature: its real part, imaginary part and damping ratio (ch. III.F, II.E).
+PITCH_PAIR = "pitch pair at 20 kts"
 _LISTING_RUN = "ours: the listing's iteration (1.85, 250 passes) at the listing's V = 33 ft/s"
 _LM_TABLE = "Loads and Motions, a six-degree-of-freedom model; ours as in the linear column"
 _LOOP = "the listing's loop (1.85, 250 passes; the text says 1.9 and 200) at 33 ft/s"
@@ -120,8 +122,8 @@ CHECKS = (
     Check("modes.real", _E["real"], STUDY, partial(mode_eigenvalue, "real", "real"),
           note=AT_20_KTS + "; -0.33 s-1 with the exact Jacobian instead of the ch. III coefficients"),
     Check("modes.pitch_real", _E["pitch_real"], STUDY, partial(mode_eigenvalue, "real", "pitch"), scale=PITCH_PAIR_SCALE,
-          require=pitch_damped, note=AT_20_KTS + "; 'very lightly-damped': the sign must be negative"),
+          require=pitch_damped, note=AT_20_KTS + "; 'very lightly-damped': the sign must be negative", feature=PITCH_PAIR),
     Check("modes.pitch_imag", _E["pitch_imag"], STUDY, partial(mode_eigenvalue, "imag", "pitch"), scale=PITCH_PAIR_SCALE,
-          note=AT_20_KTS),
-    Check("modes.pitch_lightly_damped", _E["pitch_lightly_damped"], STUDY, pitch_lightly_damped),
+          note=AT_20_KTS, feature=PITCH_PAIR),
+    Check("modes.pitch_lightly_damped", _E["pitch_lightly_damped"], STUDY, pitch_lightly_damped, feature=PITCH_PAIR),
 )
