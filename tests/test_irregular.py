@@ -194,3 +194,36 @@ def test_chapter_defaults_are_the_trial_sea():
     s = seas.SeaSettings()
     assert s.hs_ft == 0.375 and 2 * np.pi / s.tp_s == pytest.approx(2.2, rel=1e-4)
     assert registry.craft_defaults("irregular_seas").speed_kts == 15.0
+
+
+@pytest.mark.parametrize("heading", [180.0, 0.0])
+def test_gap_rate_converges_with_the_frequency_cut_off(heading):
+    """The reported gapping rate (Rice, of the seal's immersion with the wave averaged over its contact) in the
+    chapter's sea, 15 kt, moves by less than 2 % when the upper frequency cut-off doubles from the chapter's
+    12 to 24 rad/s; the point immersion's rate, kept beside it, grows (its sigma_rdot has a logarithmic tail)."""
+    import xarray as xr
+    p = CraftParams(speed_kts=15.0, fin_area_ft2=5.0)
+    s = irregular_seas.Settings()
+    r0 = irregular_seas.contact_r0(p, trim(p))
+    out = []
+    for top in (s.omega_i_max, 2 * s.omega_i_max):
+        wi = np.geomspace(s.omega_i_min, top, int(s.n_frequencies * np.log(top / s.omega_i_min)
+                                                  / np.log(s.omega_i_max / s.omega_i_min)))
+        tf = irregular.transfer_functions(p, wi, 15.0, heading, wave_forcings=("relative",))
+        spec = xr.DataArray(s.wave_spectrum(wi), dims="omega_i", coords={"omega_i": wi})
+        out.append(irregular.statistics(tf, spec, r0, p.g_ft_s2, 7200.0))
+    change = float(out[1].gap_rate_per_s.squeeze() / out[0].gap_rate_per_s.squeeze() - 1)
+    assert abs(change) < 0.02, change
+    point = float(out[1].gap_rate_point_per_s.squeeze() / out[0].gap_rate_point_per_s.squeeze() - 1)
+    assert point > 0.05, point
+
+
+def test_trial_sea_gamma_is_dnvs():
+    """The trial sea's γ is DNV-RP-C205 §3.5.5.5's for its T_p/√H_s (8.45 s/√m: γ = 1); the rule's three pieces."""
+    from xr3model.ridecontrol.plant import TRIAL_SEA
+    psi = TRIAL_SEA.tp_s / np.sqrt(TRIAL_SEA.hs_ft * 0.3048)
+    assert psi == pytest.approx(8.45, abs=0.01)
+    assert TRIAL_SEA.gamma == float(spectra.dnv_gamma(TRIAL_SEA.hs_ft, TRIAL_SEA.tp_s)) == 1.0
+    hs = 1.0 / 0.3048                                                  # 1 m: T_p/√H_s is T_p
+    assert spectra.dnv_gamma(hs, [3.0, 4.0, 6.0]) == pytest.approx([5.0, np.exp(5.75 - 4.6), 1.0], rel=1e-12)
+    assert seas.SeaSettings().jonswap_gamma == TRIAL_SEA.gamma

@@ -118,3 +118,14 @@ def test_same_seed_same_dataset():
     xr.testing.assert_identical(a, b)
     c = registry.run("sea_trial", {**params, "seed": 7})
     assert not np.array_equal(a.raw_pitch.values, c.raw_pitch.values)
+
+
+def test_h1_band_covers_the_true_transfer_function_at_the_defaults():
+    """Today's chain at the chapter's defaults (its sea, noise, record and Welch segment), in three seas of
+    three seeds, ahead, across and following: the 95 % band of H1 holds the true |H| at 90 to 98 % of the
+    analysed frequencies (a sea of 200 components, sparser ahead than the Welch bin, gave 67 to 80 %)."""
+    p = CraftParams(speed_kts=15.0)
+    s = sea_trial.Settings()
+    counts = np.array([sea_trial.h1_coverage(p, s, h, seed) for h in (180.0, 90.0, 0.0) for seed in (1, 2, 3)])
+    coverage = counts[:, 0].sum() / counts[:, 1].sum()
+    assert 0.90 <= coverage <= 0.98, coverage

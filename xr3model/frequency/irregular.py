@@ -5,13 +5,28 @@ extension of ch. V–VII).
 responses a seakeeping assessment needs — heave, pitch, P̄_b, the vertical acceleration at bow, C.G.
 and stern, a(x) = (jω_e)² (z − (x − X_cg) θ) (z and a positive down), and the bow seal's relative
 immersion r = z − (L/2 − X_cg) θ + η(L/2) (the wave at the seal raises it; ``forcing.bow_elevation``)
-— for every wave forcing of ``waves.WAVE_FORCINGS``.  :func:`statistics` integrates them against a
+— for every wave forcing of ``waves.WAVE_FORCINGS``; and the seal's immersion r_s, the same with the wave
+averaged over one contact length X = k r0 (II-20, the trim's) about the seal's station,
+η(L/2) sinc(k_x X/2) (``waves.section_mean``).  :func:`statistics` integrates them against a
 wave spectrum over ω_i (``spectra.py``): RMS and significant (4σ, double amplitude) values; the
 ISO 2631-1 weighted accelerations with the weighting at the encounter frequency |ω_e|/2π
 (``habitability.py``); and for the bow seal, whose trim immersion r0 is about 0.5 ft, the fraction of
-time gapped Φ(−r0/σ_r), the rate of gapping events by Rice's formula (down-crossings of −r0,
-(1/2π)(σ_ṙ/σ_r) exp(−r0²/2σ_r²)) and the probability that a cycle gaps, exp(−r0²/2σ_r²) (the Rayleigh
-law of the cycle amplitudes of a narrow-band process; the rate over the zero-crossing rate).
+time gapped Φ(−r0/σ_r), the probability that a cycle gaps, exp(−r0²/2σ_r²) (the Rayleigh law of the cycle
+amplitudes of a narrow-band process; the rate over the zero-crossing rate), and the rate of gapping events
+by Rice's formula, down-crossings of −r0, (1/2π)(σ_ṙ/σ_r) exp(−r0²/2σ_r²), of the seal's immersion r_s.
+
+Why r_s for the rate: the point wave at the bow enters r with its full high-frequency tail, and ahead
+ω_e² S(ω_i) falls only like 1/ω_i (ω_e ≈ V ω_i²/g, S ∝ ω_i⁻⁵), so σ_ṙ of the point immersion grows like the
+logarithm of the frequency cut-off and the point rate with it (``gap_rate_point_per_s``, kept beside it
+and labelled so: in the trial sea, 15 kt ahead, 5 ft² fin, 9.3e-4, 1.03e-3 and 1.17e-3 per second at
+cut-offs of 12, 24 and 80 rad/s, +11 % per doubling; following, +27 %).  A seal in contact over X does
+not follow a wave shorter than X; averaged over X its wave falls off as 1/(k_x X) and σ_ṙ of r_s
+converges (8.24e-4, 8.26e-4, 8.26e-4 per second; +0.2 % and +0.6 % per doubling).  The window is centred
+on the seal's station so that the long waves, which carry σ_r, keep their phase: σ_r of r_s is that of r
+to 0.4 %, and the fraction and the per-cycle probability, which converge already (σ_r only), stay those
+of the point immersion, the seal of the linear and the non-linear models.  (Averaged over the contact as
+it lies, aft of the bow, the wave's phase centre moves X/2 aft: σ_r falls 4 % and the gapped fraction by
+0.57 at γ 3.3 — a different station, not a question of convergence.)
 """
 
 from __future__ import annotations
@@ -21,6 +36,7 @@ import xarray as xr
 
 from xr3model.frequency import forcing, habitability
 from xr3model.model import forces
+from xr3model.model.trim import trim
 from xr3model.sea import spectra, waves
 from xr3model.params import CraftParams
 from xr3model.frequency.response import amplitudes
@@ -33,11 +49,20 @@ def location_x(p: CraftParams) -> dict[str, float]:
     return {"bow": p.length_ft / 2, "cg": p.xcg_ft, "stern": -p.length_ft / 2}
 
 
+def seal_contact_ft(p: CraftParams) -> float:
+    """The bow seal's contact length at trim, X = k L_d1 (II-20): the seal contact factor times the trim's
+    bow-seal immersion."""
+    op = trim(p)
+    return float(p.seal_contact_factor * forces.end_drafts(p, op.draft_ft, op.theta_rad)[0])
+
+
 def transfer_functions(p: CraftParams, omega_i, speed_kts, heading_deg, *, hull_wavenumber: str = "projected",
-                       wave_forcings=waves.WAVE_FORCINGS) -> xr.Dataset:
+                       wave_forcings=waves.WAVE_FORCINGS, seal_contact=None) -> xr.Dataset:
     """Complex responses per unit wave amplitude over (forcing, heading_deg, speed_kts, omega_i)
     (module docstring): ``tf_heave`` (ft/ft), ``tf_pitch`` (rad/ft), ``tf_pbbar`` (lbf ft-2 per ft),
-    ``tf_accel`` (ft s-2 per ft, with a location axis) and ``tf_bow_immersion`` (ft/ft)."""
+    ``tf_accel`` (ft s-2 per ft, with a location axis), ``tf_bow_immersion`` (ft/ft) and
+    ``tf_seal_immersion`` (ft/ft, the wave averaged over ``seal_contact`` ft about the bow station; by
+    default the trim's contact, :func:`seal_contact_ft`)."""
     heading = np.atleast_1d(np.asarray(heading_deg, dtype=float))
     speed = np.atleast_1d(np.asarray(speed_kts, dtype=float))
     wi = np.asarray(omega_i, dtype=float)
@@ -46,6 +71,9 @@ def transfer_functions(p: CraftParams, omega_i, speed_kts, heading_deg, *, hull_
     from xr3model.sea.waves import hull_wavenumber_of
     kx = hull_wavenumber_of(p, wi[None, None, :], heading[:, None, None], hull_wavenumber)
     eta_bow = np.broadcast_to(forcing.bow_elevation(p, kx), we.shape)
+    contact = seal_contact_ft(p) if seal_contact is None else float(seal_contact)
+    eta_seal = np.broadcast_to(waves.section_mean(kx, p.length_ft / 2 - contact / 2, p.length_ft / 2 + contact / 2),
+                               we.shape)
     fwd, _ = forces.arms(p)
     z = np.stack([amp[f][0] for f in wave_forcings])
     th = np.stack([amp[f][1] for f in wave_forcings])
@@ -56,7 +84,7 @@ def transfer_functions(p: CraftParams, omega_i, speed_kts, heading_deg, *, hull_
     return xr.Dataset(
         {"tf_heave": (dims, z), "tf_pitch": (dims, th), "tf_pbbar": (dims, pb),
          "tf_accel": (("forcing", "location") + dims[1:], accel),
-         "tf_bow_immersion": (dims, z - fwd * th + eta_bow)},
+         "tf_bow_immersion": (dims, z - fwd * th + eta_bow), "tf_seal_immersion": (dims, z - fwd * th + eta_seal)},
         coords={"forcing": list(wave_forcings), "location": list(LOCATIONS), "heading_deg": heading,
                 "speed_kts": speed, "omega_i": wi, "omega_e": (dims[1:], we)})
 
@@ -82,6 +110,8 @@ def statistics(tf: xr.Dataset, wave_spectrum, r0_ft: float, g_ft_s2: float, expo
     accel2 = np.abs(tf.tf_accel) ** 2
     m0_r = m0(tf.tf_bow_immersion)
     m2_r = total(we**2 * np.abs(tf.tf_bow_immersion) ** 2)
+    m0_s = m0(tf.tf_seal_immersion)
+    m2_s = total(we**2 * np.abs(tf.tf_seal_immersion) ** 2)
     to_m = habitability.FT_M
     out = xr.Dataset({
         "heave_rms_ft": np.sqrt(m0(tf.tf_heave)),
@@ -92,13 +122,16 @@ def statistics(tf: xr.Dataset, wave_spectrum, r0_ft: float, g_ft_s2: float, expo
         "wf_rms_m_s2": to_m * np.sqrt(total(wf * accel2)),
         "bow_immersion_rms_ft": np.sqrt(m0_r),
         "bow_immersion_rate_rms_ft_s": np.sqrt(m2_r),
+        "seal_immersion_rms_ft": np.sqrt(m0_s),
+        "seal_immersion_rate_rms_ft_s": np.sqrt(m2_s),
     })
     out["heave_sig_ft"] = 4 * out.heave_rms_ft
     out["pitch_sig_deg"] = 4 * out.pitch_rms_deg
     out["msdv_m_s15"] = habitability.msdv(out.wf_rms_m_s2, exposure_s)
     out["msi_pct"] = habitability.msi_percent(out.msdv_m_s15)
     out["gap_time_fraction"] = spectra.exceedance_fraction(m0_r, r0_ft)
-    out["gap_rate_per_s"] = spectra.rice_rate(m0_r, m2_r, r0_ft)
+    out["gap_rate_per_s"] = spectra.rice_rate(m0_s, m2_s, r0_ft)
+    out["gap_rate_point_per_s"] = spectra.rice_rate(m0_r, m2_r, r0_ft)      # grows with the cut-off (module docstring)
     out["gap_cycle_probability"] = np.exp(-(r0_ft**2) / (2 * m0_r))
     return out
 

@@ -28,8 +28,10 @@ from xr3model.ridecontrol.estimator import Sensors, WaveFilter, fit_wave_filter
 from xr3model.ridecontrol.performance import ControllerMatrices, closed_loop, loop_transfer
 from xr3model.ridecontrol.plant import MEASUREMENTS, STATE, TRIAL_SEA, Actuator, Plant, Sea, actuated_plant
 
-#: Intensity of the white noise on the fin command in the Kalman filter (rad² s; module docstring).
-INPUT_NOISE_RAD2_S = 1e-7
+#: Intensity of the white noise on the fin command in the Kalman filter (rad² s; module docstring), the loop-transfer-
+#: recovery knob: in the trial sea (JONSWAP γ 1) 1e-7 left a 44° phase margin at 30 kts and 41° at 35; 2e-7 gives
+#: 52° or more and 6.6 dB or more from 10 to 35 kts while the closed/open RMS pitch acceleration moves by less than 0.01.
+INPUT_NOISE_RAD2_S = 2e-7
 
 
 @dataclass(frozen=True)

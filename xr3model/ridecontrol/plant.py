@@ -68,7 +68,7 @@ class Sea:
 
     hs_ft: float = 0.375
     tp_s: float = float(round(2 * np.pi / 2.2, 4))
-    gamma: float = 3.3
+    gamma: float = 1.0     # DNV-RP-C205 §3.5.5.5: γ = 1 where T_p/√H_s ≥ 5 s/√m; the trial sea's is 8.45 (was 3.3)
     spectrum: str = "jonswap"
     heading_deg: float = 180.0
 
@@ -77,7 +77,9 @@ class Sea:
 
 
 #: The synthetic sea of the ch. VI.C.2 trial: the design sea of the ride control and the reference sea of the
-#: irregular-sea chapters (``study/chapters/seas.py``).
+#: irregular-sea chapters (``study/chapters/seas.py``).  Its γ is DNV-RP-C205's for a sea this long for its
+#: height (T_p/√H_s = 8.45 s/√m, a gentle sea, S_p 0.009, not a young fetch-limited one); ``irregular_seas``
+#: shows its statistics at γ 3.3 beside (Reading the source, "The irregular-sea chapters' choices").
 TRIAL_SEA = Sea()
 
 

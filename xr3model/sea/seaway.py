@@ -116,16 +116,38 @@ def realise(spectrum: str, hs_ft: float, tp_s: float, gamma: float, heading_deg:
     return IrregularSea(w, a, phase, heading_deg, hull_wavenumber, wave_forcing, ramp_s)
 
 
+#: Elements of the (times, components) phasor block ``component_series`` builds at once (about 64 MB).
+_CHUNK_ELEMENTS = 4_000_000
+#: Times per block of a longer, uniformly sampled series (the block's phasors are built once and shifted).
+_SHIFT_ROWS = 1024
+
+
+def _uniform(t) -> bool:
+    """Whether ``t`` is sampled at one step (to rounding)."""
+    d = np.diff(t)
+    return len(d) > 0 and bool(np.all(np.abs(d - d[0]) <= 1e-9 * max(abs(d[0]), 1e-300)))
+
+
 def component_series(sea: IrregularSea, p: CraftParams, coefficients, times):
     """Σ_n Im(c_n a_n e^{j(ω_e,n t + φ_n)}) at ``times`` for complex per-component coefficients
-    ``coefficients`` (C,) or (C, K): shape (T,) + (K,) + batch, ramp included."""
+    ``coefficients`` (C,) or (C, K): shape (T,) + (K,) + batch, ramp included.  The phasors e^{jω_e,n t} are built a
+    block of times at a time, so a long record of a dense sea needs no (T, C) array; on a uniform time grid
+    one block's phasors serve every block, each shifted by e^{jω_e,n t_i} (the same sum, to rounding)."""
     c = np.asarray(coefficients)
     c = c.reshape(c.shape + (1,) * (2 - c.ndim)) if c.ndim < 2 else c                   # (C, K)
     batch = sea.amplitude_ft.shape[1:]
     amp = (sea.amplitude_ft * np.exp(1j * sea.phase_rad)).reshape((len(sea.omega_i), -1))   # (C, B)
     g = (c[:, :, None] * amp[:, None, :]).reshape(len(sea.omega_i), -1)                 # (C, K B)
     t = np.asarray(times, dtype=float)
-    out = (np.exp(1j * np.multiply.outer(t, sea.omega_e(p))) @ g).imag                  # (T, K B)
+    we = sea.omega_e(p)
+    if len(t) * len(we) <= _CHUNK_ELEMENTS or not _uniform(t):
+        rows = max(1, _CHUNK_ELEMENTS // max(len(we), 1))
+        blocks = [(np.exp(1j * np.multiply.outer(t[i:i + rows], we)) @ g).imag for i in range(0, len(t), rows)]
+    else:                                  # e^{jω(t_i + τ)} = e^{jω t_i} e^{jω τ}: one block of phasors, shifted
+        rows = _SHIFT_ROWS
+        base = np.exp(1j * np.multiply.outer(t[:rows] - t[0], we))                      # (rows, C)
+        blocks = [(base[:len(t) - i] @ (np.exp(1j * we * t[i])[:, None] * g)).imag for i in range(0, len(t), rows)]
+    out = np.concatenate(blocks) if blocks else np.zeros((0, g.shape[1]))               # (T, K B)
     ramp = np.reshape(sea.ramp(t), (-1, 1)) if sea.ramp_s > 0 else 1.0
     out = (ramp * out).reshape((len(t), c.shape[1]) + batch)
     return out if np.ndim(coefficients) > 1 else out[:, 0]

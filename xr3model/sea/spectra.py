@@ -10,7 +10,7 @@ Spectra are one-sided, in rad/s, S(ω) with m0 = ∫ S dω = H_s²/16:
 
 A sea is valid when its average steepness S_p = 2π H_s/(g T_p²) is below the breaking limit of
 DNV-RP-C205 §3.5.5.4 (1/15 for T_p ≤ 8 s, 1/25 for T_p ≥ 15 s, linear between) and, for JONSWAP,
-1 ≤ γ ≤ 7.
+1 ≤ γ ≤ 7.  Where γ is not measured, :func:`dnv_gamma` gives DNV-RP-C205 §3.5.5.5's from T_p/√H_s.
 
 Responses: a transfer function H(ω_i) per unit wave amplitude, computed over the incident frequency,
 gives the response spectrum H² S per unit ω_i, and every moment is taken there,
@@ -31,6 +31,8 @@ from xr3model.sea import waves
 from xr3model.params import FPS_PER_KNOT, CraftParams
 
 SPECTRA = ("jonswap", "ittc")
+#: Metres per foot (DNV's T_p/√H_s is in s/√m).
+FT_M = 0.3048
 #: JONSWAP peak widths below and above the peak (Hasselmann et al. 1973).
 SIGMA_LOW, SIGMA_HIGH = 0.07, 0.09
 
@@ -86,6 +88,14 @@ def jonswap_normalisation(gamma: float) -> float:
     total = sum(integrate.quad(shape, a, b, limit=200, epsabs=0, epsrel=1e-12)[0]
                 for a, b in ((0.05, 0.8), (0.8, 1.0), (1.0, 1.3), (1.3, 5.0), (5.0, np.inf)))
     return 1.0 / (16 * total)
+
+
+def dnv_gamma(hs_ft, tp_s):
+    """The JONSWAP peak enhancement DNV-RP-C205 (2010) §3.5.5.5 advises where none is measured, from
+    ψ = T_p/√H_s (s/√m): 5 for ψ ≤ 3.6, exp(5.75 − 1.15 ψ) between, 1 for ψ ≥ 5 — a steep, young sea peaked,
+    a long low one as broad as Pierson–Moskowitz's (the trial sea, 0.375 ft at 2.856 s: ψ = 8.45, γ = 1)."""
+    psi = np.asarray(tp_s, dtype=float) / np.sqrt(np.asarray(hs_ft, dtype=float) * FT_M)
+    return np.where(psi <= 3.6, 5.0, np.where(psi >= 5.0, 1.0, np.exp(5.75 - 1.15 * psi)))
 
 
 def dnv_normalisation(gamma):

@@ -9,6 +9,7 @@ written, so the same inputs give the same bytes.
 from __future__ import annotations
 
 import hashlib
+import errno
 import os
 import subprocess
 from pathlib import Path
@@ -360,13 +361,25 @@ ATTRS: dict[str, tuple[str, str]] = {
     "ride_trim_bow_immersion_ft": ("bow-seal immersion at the trim of the non-linear check", "ft"),
     "deflection_limit_deg": ("fin deflection limit", "degree"),
     "rate_limit_deg_s": ("fin deflection-rate limit", "degree s-1"),
+    # the irregular-sea chapters: the seal's contact-averaged immersion, the point Rice rate, the JONSWAP gamma
+    "seal_immersion_rms_ft": ("RMS of the bow seal's immersion, the wave averaged over the seal's contact length",
+                              "ft"),
+    "seal_immersion_rate_rms_ft_s": ("RMS rate of the bow seal's immersion, the wave averaged over its contact",
+                                     "ft s-1"),
+    "gap_rate_point_per_s": ("rate of down-crossings of -r0 by the point immersion at the bow (Rice): grows with "
+                             "the frequency cut-off", "s-1"),
+    "sea_gamma": ("JONSWAP peak enhancement gamma of the reference-sea table", "1"),
+    "operability_gamma": ("JONSWAP gamma of the operability seas, DNV-RP-C205 3.5.5.5's at their Tp/sqrt(Hs)", "1"),
 }
 
 
 #: Prefixes for a quantity of :data:`ATTRS` seen in another role.
 PREFIXES = {"table_": "TABLE OF OPERATING PARAMETERS: ", "sweep_": "swept parameter: ",
             "trim_": "the trim the run starts from: ", "listing_table_": "the table at the listing's speed: ",
-            "listing_": "the run at the time-domain listing's speed and trim: "}
+            "listing_": "the run at the time-domain listing's speed and trim: ",
+            "gamma_": "the reference sea at each JONSWAP gamma of sea_gamma: ",
+            "cross_": "from abeam (90 degree), the reference speed and sea, in each along-hull wave-number "
+                      "convention: "}
 #: A response seen as gain or phase.
 SUFFIXES = {"_db": ("gain 10 log10 |H| (V-3)", "dB"), "_phase_deg": ("phase, unwrapped along frequency (V-4)", "degree")}
 #: Units of a study parameter, by the suffix of its name.
@@ -526,18 +539,74 @@ def open_dataset(path: str | os.PathLike) -> xr.Dataset:
     return ds
 
 
+def _partial_name(path: Path) -> Path:
+    """The scratch file :func:`write_netcdf` writes ``path`` to before renaming it: ``.<name>.<pid>.tmp``."""
+    return path.with_name(f".{path.name}.{os.getpid()}.tmp")
+
+
+def remove_stale_partials(folder: str | os.PathLike) -> list[Path]:
+    """Remove the scratch files of :func:`write_netcdf` in ``folder`` whose writing process is gone (one killed
+    before it could clean up: a SIGKILLed worker or notebook kernel); returns what was removed.  A scratch
+    file of a process still running is left alone."""
+    removed = []
+    for tmp in Path(folder).glob(".*.tmp") if Path(folder).is_dir() else ():
+        try:
+            pid = int(tmp.name.rsplit(".", 2)[1])
+            os.kill(pid, 0)                      # still running: leave it
+        except ProcessLookupError:
+            try:
+                tmp.unlink(missing_ok=True)
+                removed.append(tmp)
+            except OSError:
+                pass
+        except (ValueError, IndexError, OSError):
+            pass
+    return removed
+
+
+#: Free bytes below which a failed write is put down to a full disk (netCDF4 says only "NetCDF: HDF error").
+FULL_DISK_BYTES = 16 * 2**20
+
+
+def _disk_full(folder: Path) -> bool:
+    import shutil
+    for f in (folder, *folder.parents):
+        if f.exists():
+            try:
+                return shutil.disk_usage(f).free < FULL_DISK_BYTES
+            except OSError:
+                return False
+    return False
+
+
+def write_cause(err: BaseException, folder: str | os.PathLike) -> str:
+    """The cause of a failed write into ``folder`` in one line: "no space left on the device" (with the bytes
+    free) when the disk is full, whatever the library said; else the error's own first line."""
+    import shutil
+    folder = Path(folder)
+    if getattr(err, "errno", None) in (errno.ENOSPC, errno.EDQUOT) or _disk_full(folder):
+        try:
+            free = next(shutil.disk_usage(f).free for f in (folder, *folder.parents) if f.exists())
+        except (OSError, StopIteration):
+            free = None
+        return "no space left on the device" + (f" ({free} bytes free in {folder})" if free is not None else "")
+    text = str(getattr(err, "strerror", None) or err).strip()
+    return (text.splitlines() or [type(err).__name__])[0]
+
+
 def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     """Write ``ds`` to ``path`` atomically: a temporary file in the same folder, renamed when complete,
     so an interrupted or failed write leaves no partial file.  Complex variables are stored as real and
     imaginary parts (read them back with :func:`open_dataset`)."""
     path = Path(path)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp = _partial_name(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         _split_complex(ds).to_netcdf(tmp, engine="netcdf4")
         os.replace(tmp, path)
-    except OSError as err:
-        raise OSError(f"cannot write {path}: {err.strerror or err}") from None
+    except (OSError, RuntimeError) as err:           # netCDF4 reports a full disk as "NetCDF: HDF error"
+        raise OSError(errno.ENOSPC if _disk_full(path.parent) else getattr(err, "errno", None),
+                      f"cannot write {path}: {write_cause(err, path.parent)}") from None
     finally:
         try:
             tmp.unlink(missing_ok=True)

@@ -4,9 +4,13 @@ heading and sea state, with every wave forcing (``waves.WAVE_FORCINGS``), and th
 Sections of the dataset:
 
 * the reference sea (the chapter's speed, heading and spectrum; by default the sea of the ch. VI trial):
-  response spectra over ω_i and over |ω_e|, and the statistics of ``irregular.statistics``;
+  response spectra over ω_i and over |ω_e|, and the statistics of ``irregular.statistics``; the headline
+  statistics again at each JONSWAP γ of ``GAMMAS`` (``gamma_*``: the trial sea's γ is DNV-RP-C205's, 1, and
+  the JONSWAP mean 3.3 moves the numbers) and from abeam in each along-hull wave-number convention
+  (``cross_*``: at 90° the projected k_x = −k cos β is 0, the thesis's k_x = k);
 * operability: every criterion of ``habitability.CRITERIA`` over (forcing, H_s, heading, speed), the sea
-  state growing at a fixed steepness, and the H_s at which the first criterion fails;
+  state growing at a fixed steepness with DNV-RP-C205's γ for that steepness (``spectra.dnv_gamma``), and
+  the H_s at which the first criterion fails;
 * the linear check: the linear model integrated in time in a random-phase realisation of the reference
   sea (ahead and following), beside the spectral RMS and the exact sampling error of a finite record.
 
@@ -37,6 +41,12 @@ from xr3model.study.registry import finish
 from xr3model.model.trim import trim
 from xr3model.study.chapters.seas import SeaSettings
 
+#: JONSWAP γ of the reference-sea table: DNV-RP-C205 §3.5.5.5's for the trial sea, and the JONSWAP mean.
+GAMMAS = (1.0, 3.3)
+#: The statistics that table, and the cross-sea one, repeat.
+HEADLINE = ("heave_rms_ft", "pitch_rms_deg", "accel_rms_g", "wk_rms_m_s2", "bow_immersion_rms_ft", "gap_time_fraction",
+            "gap_rate_per_s", "gap_cycle_probability")
+
 #: ch. VI: the trial was run at 15 kts; the listing-3 fin makes the linear pitch mode stable (module docstring).
 CRAFT = {"speed_kts": 15.0, "fin_area_ft2": 5.0}
 #: The forcings whose irregular-sea statistics the figures compare.
@@ -64,7 +74,7 @@ class Settings(SeaSettings):
     operability_hs_ft: list = setting([0.25, 0.5, 1.0, 2.0], "ft", "sea states drawn in the polar operability plot",
                                       lo=0.0, hi=30.0, lo_open=True, increasing=True)
     operability_steepness: float = setting(0.04, "1", "steepness 2 pi Hs/(g Tp^2) of the operability seas (1/25: "
-                                           "T_p/sqrt(H_s) of 4 s/m^0.5, where DNV-RP-C205 gives gamma near 3.3)",
+                                           "T_p/sqrt(H_s) of 4 s/m^0.5, where DNV-RP-C205 gives them gamma 3.15)",
                                            lo=0.0, hi=1 / 15, lo_open=True)
     sim_components: int = setting(200, "1", "regular waves in a simulated sea", lo=10, hi=5000, integer=True)
     sim_duration_s: float = setting(240.0, "s", "analysed record of the linear check (after sim_settle_s)", lo=1.0,
@@ -93,8 +103,28 @@ def operability_seas(s: Settings, g_ft_s2: float):
     return hs, tp
 
 
-def _spectrum(s: Settings, omega, hs, tp):
-    return s.wave_spectrum(omega, hs, tp)
+def _spectrum(s: Settings, omega, hs, tp, gamma=None):
+    return spectra.spectrum(s.spectrum, omega, hs, tp, s.jonswap_gamma if gamma is None else gamma)
+
+
+def headline(p: CraftParams, s: Settings, r0: float, heading_deg: float, hull_wavenumber: str, gamma: float):
+    """The ``HEADLINE`` statistics of the reference speed and sea (at ``gamma``) from ``heading_deg``."""
+    wi = s.frequencies()
+    tf = irregular.transfer_functions(p, wi, p.speed_kts, heading_deg, hull_wavenumber=hull_wavenumber)
+    spec = xr.DataArray(_spectrum(s, wi, s.hs_ft, s.tp_s, gamma), dims="omega_i", coords={"omega_i": wi})
+    stats = irregular.statistics(tf.isel(heading_deg=0, speed_kts=0, drop=True), spec, r0, p.g_ft_s2, 3600 * s.exposure_h)
+    return stats[list(HEADLINE)]
+
+
+def alternatives(p: CraftParams, s: Settings, r0: float) -> xr.Dataset:
+    """The headline statistics at each γ of ``GAMMAS`` (``gamma_*``), and from abeam in both along-hull
+    wave-number conventions (``cross_*``)."""
+    gam = xr.concat([headline(p, s, r0, s.heading_deg, s.hull_wavenumber, g) for g in GAMMAS],
+                    dim=xr.DataArray(list(GAMMAS), dims="sea_gamma", name="sea_gamma"))
+    conventions = [s.hull_wavenumber] + [c for c in waves.HULL_WAVENUMBERS if c != s.hull_wavenumber]
+    cross = xr.concat([headline(p, s, r0, 90.0, c, s.jonswap_gamma) for c in conventions],
+                      dim=xr.DataArray(conventions, dims="hull_wavenumber", name="hull_wavenumber"))
+    return xr.merge([gam.rename({k: f"gamma_{k}" for k in HEADLINE}), cross.rename({k: f"cross_{k}" for k in HEADLINE})])
 
 
 def reference(p: CraftParams, s: Settings, r0: float) -> xr.Dataset:
@@ -119,8 +149,9 @@ def reference(p: CraftParams, s: Settings, r0: float) -> xr.Dataset:
 def operability(p: CraftParams, s: Settings, r0_of_speed) -> xr.Dataset:
     wi = np.geomspace(s.omega_i_min, s.omega_i_max, min(s.n_frequencies, 600))
     hs, tp = operability_seas(s, p.g_ft_s2)
-    spec = xr.DataArray(np.stack([_spectrum(s, wi, h, t) for h, t in zip(hs, tp)]), dims=("sea_hs_ft", "omega_i"),
-                        coords={"sea_hs_ft": hs, "omega_i": wi})
+    gamma = spectra.dnv_gamma(hs, tp)
+    spec = xr.DataArray(np.stack([_spectrum(s, wi, h, t, g) for h, t, g in zip(hs, tp, gamma)]),
+                        dims=("sea_hs_ft", "omega_i"), coords={"sea_hs_ft": hs, "omega_i": wi})
     ratios = []
     for v in s.speeds_kts:
         pv = p.replace(speed_kts=float(v))
@@ -130,7 +161,7 @@ def operability(p: CraftParams, s: Settings, r0_of_speed) -> xr.Dataset:
     ratio = xr.concat(ratios, dim="speed_kts").transpose("forcing", "criterion", "sea_hs_ft", "heading_deg", "speed_kts")
     limit, which = irregular.limiting_sea(ratio)
     return xr.Dataset({"criterion_ratio": ratio, "limiting_hs_ft": limit, "limiting_criterion": which,
-                       "sea_tp_s": ("sea_hs_ft", tp),
+                       "sea_tp_s": ("sea_hs_ft", tp), "operability_gamma": ("sea_hs_ft", gamma),
                        "criterion_limit": ("criterion", [c.limit for c in habitability.CRITERIA]),
                        "criterion_unit": ("criterion", [c.unit for c in habitability.CRITERIA]),
                        "criterion_source": ("criterion", [c.source for c in habitability.CRITERIA])})
@@ -212,7 +243,7 @@ def contact_r0(p: CraftParams, op) -> float:
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
     op = trim(p)
     r0 = contact_r0(p, op)
-    ds = xr.merge([reference(p, s, r0), operability(p, s, lambda pv: contact_r0(pv, trim(pv))), linear_check(p, s),
-                   pitch_mode(p, s)])
+    ds = xr.merge([reference(p, s, r0), alternatives(p, s, r0), operability(p, s, lambda pv: contact_r0(pv, trim(pv))),
+                   linear_check(p, s), pitch_mode(p, s)])
     ds["trim_bow_immersion_ft"] = r0
     return finish(ds, "irregular_seas", p, s)

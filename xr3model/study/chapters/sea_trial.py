@@ -11,6 +11,15 @@ response to each wave component superposed (its linear pitch mode is unstable at
 model integrated in time has no stationary response; the records are what its frequency-domain
 transfer function claims), and the self-excited pitch cycle the non-linear model has in calm water at
 this speed is given beside them (``gapping``).
+
+The sea of the records is dense (``sim_components``): ahead at 15 kt the encounter map stretches the
+spacing of the components by 1 + 2Vω_i/g (4.5 at the peak), and with 200 components it was wider than the
+Welch bin, so bins held no wave and the H1 band held the true |H| at 73 % of the frequencies; the
+segment is 102.4 s, since at 51.2 s the window's smearing of the steep |H| across (a bias the random-error
+band does not count) left it at 80 % there.  The chance of a double peak in one raw FFT is drawn on a
+sea of its own, ``mc_components`` of Rayleigh amplitudes, enough at the raw FFT's 0.31 rad/s (:func:`run`).
+The model's pitch from abeam is given in both along-hull wave-number conventions (``cross_pitch_rms_deg``):
+the runs use ``hull_wavenumber`` (projected: at 90° k_x = 0, the wave uniform along the hull).
 """
 
 from __future__ import annotations
@@ -42,7 +51,12 @@ class Settings(SeaSettings):
     wave_forcing: str = setting("relative", "", "wave forcing of the records' transfer function",
                                 choices=waves.WAVE_FORCINGS)
     hull_wavenumber: str = setting("projected", "", "along-hull wave number", choices=waves.HULL_WAVENUMBERS)
-    sim_components: int = setting(200, "1", "regular waves in the simulated sea", lo=10, hi=5000, integer=True)
+    sim_components: int = setting(2400, "1", "regular waves in the simulated sea: ahead at 15 kt their encounter spacing "
+                                  "at the peak is a quarter of the Welch bin (200, wider than the bin, put the true |H| "
+                                  "inside the H1 band at 73 % of the frequencies)", lo=10, hi=20000, integer=True)
+    mc_components: int = setting(200, "1", "regular waves, of Rayleigh amplitudes, in each raw-FFT record of the "
+                                 "double-peak chance (a 20.48 s record resolves 0.31 rad/s)", lo=10, hi=5000,
+                                 integer=True)
     sample_rate_hz: float = setting(50.0, "Hz", "the analyser's sampling rate (twice its 25 Hz top frequency)",
                                     lo=1.0, hi=10000.0)
     n_samples: int = setting(1024, "1", "samples of the thesis's one raw FFT (ch. VI.C.2)", lo=64, hi=2**22,
@@ -62,7 +76,8 @@ class Settings(SeaSettings):
                                        hi=1000.0)
     modern_rate_hz: float = setting(200.0, "Hz", "sampling rate of today's record", lo=20.0, hi=100000.0)
     modern_duration_s: float = setting(600.0, "s", "length of today's record", lo=10.0, hi=36000.0)
-    segment_s: float = setting(51.2, "s", "Welch segment (Hann, 50 % overlap)", lo=1.0, hi=36000.0)
+    segment_s: float = setting(102.4, "s", "Welch segment (Hann, 50 % overlap; 51.2 s smeared the steep |H| across, a "
+                               "bias the random-error band leaves out)", lo=1.0, hi=36000.0)
     mc_trials: int = setting(300, "1", "raw-FFT records drawn for the chance of a double peak", lo=1, hi=1_000_000,
                              integer=True)
 
@@ -88,6 +103,52 @@ def _noisy(t, clean, s: Settings, rng):
             + s.floor_level * rms * rng.standard_normal(len(t)))
 
 
+#: Rate (Hz) at which today's record is made from the components before it is resampled to ``modern_rate_hz``.
+GEN_RATE_HZ = 25.0
+
+
+def modern_trial(p: CraftParams, s: Settings, sea: seaway.IrregularSea, rng, omega_i, tf_pitch_deg, wave_spectrum):
+    """Today's chain in ``sea``: pitch (with the noise of ``_noisy``) and a wave probe (with its own noise)
+    recorded for ``modern_duration_s`` at ``modern_rate_hz``, reduced by ``trial.modern_reduction``; with
+    the H1 the record estimates (``trial.true_h1`` of ``tf_pitch_deg`` over ``omega_i``) and its input
+    spectrum at the Welch frequencies.  Returns ``(reduction, true H1, input spectrum)``."""
+    t_gen = np.arange(int(round(s.modern_duration_s * GEN_RATE_HZ))) / GEN_RATE_HZ
+    up = int(round(s.modern_rate_hz / GEN_RATE_HZ))
+    t_mod = np.arange(len(t_gen) * up) / s.modern_rate_hz
+    gen = trial.motion_records(p, sea, s.wave_forcing, t_gen)
+    pitch = _noisy(t_mod, resample_poly(gen["pitch_deg"], up, 1), s, rng)
+    wave = resample_poly(gen["wave_ft"], up, 1)
+    wave = wave + s.probe_noise_level * np.sqrt(np.mean(wave**2)) * rng.standard_normal(len(wave))
+    red = trial.modern_reduction(wave, pitch, s.modern_rate_hz, s.mains_hz, s.segment_s)
+    h_true, s_in = trial.true_h1(p, omega_i, tf_pitch_deg, wave_spectrum, p.speed_kts, sea.heading_deg,
+                                 np.maximum(red["omega"], 1e-6))
+    return red, h_true, s_in
+
+
+def analysed(input_spectrum):
+    """The Welch frequencies the H1 summary is taken over: the wave's spectrum above a tenth of its peak."""
+    return input_spectrum > 0.1 * np.nanmax(input_spectrum)
+
+
+def in_band(reduction, h_true):
+    """Where the true |H1| lies inside the estimate's 95 % band."""
+    return (np.abs(h_true) >= reduction["h1_lo"]) & (np.abs(h_true) <= reduction["h1_hi"])
+
+
+def h1_coverage(p: CraftParams, s: Settings, heading_deg: float, seed: int) -> tuple[int, int]:
+    """(frequencies inside the band, frequencies analysed) of today's chain in one realisation of the
+    chapter's sea at ``heading_deg`` (the chain of :func:`run`, its sea and noise drawn from ``seed``)."""
+    rng = np.random.default_rng(seed)
+    wi = np.geomspace(0.3, 12.0, 1500)
+    tf = irregular.transfer_functions(p, wi, p.speed_kts, heading_deg, hull_wavenumber=s.hull_wavenumber,
+                                      wave_forcings=(s.wave_forcing,)).isel(forcing=0, speed_kts=0, heading_deg=0)
+    sea = seaway.realise(s.spectrum, s.hs_ft, s.tp_s, s.jonswap_gamma, heading_deg, seed=int(rng.integers(2**62)),
+                         n_components=s.sim_components, hull_wavenumber=s.hull_wavenumber)
+    red, h_true, s_in = modern_trial(p, s, sea, rng, wi, DEG * tf.tf_pitch.values, s.wave_spectrum(wi))
+    band = analysed(s_in)
+    return int(np.sum(in_band(red, h_true)[band])), int(np.sum(band))
+
+
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
     rng = np.random.default_rng(s.seed)
     heads = list(s.headings_deg)
@@ -108,12 +169,9 @@ def run(p: CraftParams, s: Settings) -> xr.Dataset:
                                                  "folded_rate_peaks", "double_peak_probability")}
     t_raw = np.arange(int(round(s.n_samples * s.analog_rate_hz / s.sample_rate_hz))) / s.analog_rate_hz
     step = int(round(s.analog_rate_hz / s.sample_rate_hz))
-    gen_rate = 25.0
-    t_gen = np.arange(int(round(s.modern_duration_s * gen_rate))) / gen_rate
-    up = int(round(s.modern_rate_hz / gen_rate))
-    t_mod = np.arange(len(t_gen) * up) / s.modern_rate_hz
     for i, h in enumerate(heads):
-        sea = seaway.realise(s.spectrum, s.hs_ft, s.tp_s, s.jonswap_gamma, h, seed=int(rng.integers(2**62)),
+        sea_seed = int(rng.integers(2**62))
+        sea = seaway.realise(s.spectrum, s.hs_ft, s.tp_s, s.jonswap_gamma, h, seed=sea_seed,
                              n_components=s.sim_components, hull_wavenumber=s.hull_wavenumber)
         # the thesis's chain: analog record with noise, Butterworth at 25 Hz, sampled, one raw FFT
         rec = trial.motion_records(p, sea, s.wave_forcing, t_raw)
@@ -134,34 +192,30 @@ def run(p: CraftParams, s: Settings) -> xr.Dataset:
                                                and model["model_pitch_rate_spectrum"][i, j] >= model["model_pitch_rate_spectrum"][i, j - 1]
                                                and model["model_pitch_rate_spectrum"][i, j] > model["model_pitch_rate_spectrum"][i, j + 1]])
         # today's chain: a long record at 200 Hz with a wave probe, notched, decimated, Welch and H1
-        gen = trial.motion_records(p, sea, s.wave_forcing, t_gen)
-        pitch = _noisy(t_mod, resample_poly(gen["pitch_deg"], up, 1), s, rng)
-        wave = resample_poly(gen["wave_ft"], up, 1)
-        wave = wave + s.probe_noise_level * np.sqrt(np.mean(wave**2)) * rng.standard_normal(len(wave))
-        red = trial.modern_reduction(wave, pitch, s.modern_rate_hz, s.mains_hz, s.segment_s)
+        red, h_true, s_in = modern_trial(p, s, sea, rng, wi, DEG * th, spec)
         w_om = red["omega"]
         if welch is None:
             welch = {k: np.empty((len(heads), len(w_om))) for k in welch_keys}
-        h_true, s_in = trial.true_h1(p, wi, DEG * th, spec, p.speed_kts, h, np.maximum(w_om, 1e-6))
         for key, v in (("welch_pitch", red["syy"]), ("welch_wave", red["sxx"]), ("coherence", red["coherence"]),
                        ("h1_abs", np.abs(red["h1"])), ("h1_phase_deg", np.degrees(np.angle(red["h1"]))),
                        ("h1_lo", red["h1_lo"]), ("h1_hi", red["h1_hi"]), ("h1_true_abs", np.abs(h_true)),
                        ("h1_true_phase_deg", np.degrees(np.angle(h_true))), ("h1_input_spectrum", s_in)):
             welch[key][i] = v
-        band = s_in > 0.1 * np.nanmax(s_in)
+        band = analysed(s_in)
         err = np.abs(np.abs(red["h1"][band]) / np.abs(h_true[band]) - 1)
         summary["h1_median_error"][i] = float(np.nanmedian(err))
-        inside = (np.abs(h_true[band]) >= red["h1_lo"][band]) & (np.abs(h_true[band]) <= red["h1_hi"][band])
-        summary["h1_in_band_fraction"][i] = float(np.mean(inside))
+        summary["h1_in_band_fraction"][i] = float(np.mean(in_band(red, h_true)[band]))
         summary["n_averages"][i] = red["n_averages"]
         # the chance that one raw FFT of a Gaussian sea shows a double peak in pitch rate (no noise, no non-linearity)
-        tfc = irregular.transfer_functions(p, sea.omega_i, p.speed_kts, h, hull_wavenumber=s.hull_wavenumber,
+        mc = seaway.realise(s.spectrum, s.hs_ft, s.tp_s, s.jonswap_gamma, h, seed=sea_seed, n_components=s.mc_components,
+                            hull_wavenumber=s.hull_wavenumber)
+        tfc = irregular.transfer_functions(p, mc.omega_i, p.speed_kts, h, hull_wavenumber=s.hull_wavenumber,
                                            wave_forcings=(s.wave_forcing,)).isel(forcing=0, heading_deg=0, speed_kts=0)
         comp_rate = DEG * 1j * tfc.omega_e.values * tfc.tf_pitch.values
         t_s = np.arange(s.n_samples) / s.sample_rate_hz
-        e = np.exp(1j * np.multiply.outer(t_s, sea.omega_e(p)))
-        g = (rng.standard_normal((s.sim_components, s.mc_trials)) + 1j * rng.standard_normal((s.sim_components, s.mc_trials)))
-        g *= (sea.amplitude_ft * comp_rate / np.sqrt(2))[:, None]
+        e = np.exp(1j * np.multiply.outer(t_s, mc.omega_e(p)))
+        g = (rng.standard_normal((s.mc_components, s.mc_trials)) + 1j * rng.standard_normal((s.mc_components, s.mc_trials)))
+        g *= (mc.amplitude_ft * comp_rate / np.sqrt(2))[:, None]
         recs = (e @ g).imag
         hits = 0
         for n in range(s.mc_trials):
@@ -177,6 +231,12 @@ def run(p: CraftParams, s: Settings) -> xr.Dataset:
         ds[k] = (("heading_deg", "welch_omega"), v)
     for k, v in summary.items():
         ds[k] = ("heading_deg", v)
+    # the model's pitch from abeam in both along-hull wave-number conventions (the runs use hull_wavenumber)
+    conventions = [s.hull_wavenumber] + [c for c in waves.HULL_WAVENUMBERS if c != s.hull_wavenumber]
+    ds = ds.assign_coords(hull_wavenumber=conventions)
+    ds["cross_pitch_rms_deg"] = ("hull_wavenumber", [DEG * np.sqrt(np.trapezoid(np.abs(irregular.transfer_functions(
+        p, wi, p.speed_kts, 90.0, hull_wavenumber=c, wave_forcings=(s.wave_forcing,)).tf_pitch.values.ravel()) ** 2
+        * spec, wi)) for c in conventions])
     # aliasing of an ignition line into the plotted band, over the firing frequency
     ign = np.linspace(20.0, 100.0, 1601)
     harm = np.arange(1, 7)

@@ -8,7 +8,6 @@ from xr3model.ridecontrol.plant import TRIAL_SEA
 from xr3model.sea import spectra
 from xr3model.study.settings import StudySettings, setting
 
-
 @dataclass(frozen=True)
 class SeaSettings(StudySettings):
     """A sea of a spectrum of ``spectra.SPECTRA`` with H_s, T_p and (JONSWAP) γ; checked against the
@@ -20,7 +19,8 @@ class SeaSettings(StudySettings):
                            lo=0.0, hi=30.0, lo_open=True)
     tp_s: float = setting(TRIAL_SEA.tp_s, "s", "spectral peak period T_p (2 pi / 2.2 rad/s, ch. VI.C.2)", lo=0.0,
                           hi=30.0, lo_open=True)
-    jonswap_gamma: float = setting(TRIAL_SEA.gamma, "1", "JONSWAP peak enhancement factor gamma (ignored by ittc)",
+    jonswap_gamma: float = setting(TRIAL_SEA.gamma, "1", "JONSWAP peak enhancement factor gamma (ignored by ittc; "
+                                   "DNV-RP-C205 3.5.5.5 gives the trial sea 1: its Tp/sqrt(Hs) is 8.45 s/m^0.5, above 5)",
                                    lo=1.0, hi=7.0)
     seed: int = setting(1977, "1", "seed of the random phases of the simulated seas", lo=0, hi=2**63 - 1,
                         integer=True)
