@@ -29,9 +29,13 @@ from xr3model.ridecontrol.performance import ControllerMatrices, closed_loop, lo
 from xr3model.ridecontrol.plant import MEASUREMENTS, STATE, TRIAL_SEA, Actuator, Plant, Sea, actuated_plant
 
 #: Intensity of the white noise on the fin command in the Kalman filter (rad² s; module docstring), the loop-transfer-
-#: recovery knob: in the trial sea (JONSWAP γ 1) 1e-7 left a 44° phase margin at 30 kts and 41° at 35; 2e-7 gives
-#: 52° or more and 6.6 dB or more from 10 to 35 kts while the closed/open RMS pitch acceleration moves by less than 0.01.
-INPUT_NOISE_RAD2_S = 2e-7
+#: recovery knob.  With the fin's wave forcing in the wave model the estimator is wider-band, and 1e-7 left the
+#: 50 Hz loop's min |1 + L| at 0.14 at 35 kts and 44° of phase margin at 30 kts.  Measured at 10 / 20 / 35 kts:
+#: 2e-7 gives sampled-loop min |1 + L| 0.38 / 0.29 / 0.18; 1e-6 gives 0.59 / 0.52 / 0.32, phase margin 83° or more,
+#: gain margin 15 dB or more, delay margin 84 / 35 / 16 ms; 1e-5 gives 0.79 / 0.71 / 0.47 but a crossover of
+#: 218 rad/s at 35 kts, above the 157 rad/s Nyquist frequency.  1e-6 is the compromise; the loop's bandwidth at
+#: high speed (the fin's lift grows as V²) is what limits the sampled-data margin.
+INPUT_NOISE_RAD2_S = 1e-6
 
 
 @dataclass(frozen=True)
