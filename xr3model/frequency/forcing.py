@@ -22,8 +22,8 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from xr3model.model import contact, forces
-from xr3model.sea import waves
 from xr3model.params import CraftParams
+from xr3model.sea import waves
 
 
 def _sinc_integral(u):

@@ -35,11 +35,11 @@ import numpy as np
 import xarray as xr
 
 from xr3model.frequency import forcing, habitability
+from xr3model.frequency.response import amplitudes
 from xr3model.model import forces
 from xr3model.model.trim import trim
-from xr3model.sea import spectra, waves
 from xr3model.params import CraftParams
-from xr3model.frequency.response import amplitudes
+from xr3model.sea import spectra, waves
 
 LOCATIONS = ("bow", "cg", "stern")
 

@@ -20,11 +20,11 @@ import numpy as np
 import xarray as xr
 
 from xr3model.frequency import forcing
-from xr3model.sea import waves
 from xr3model.model.linear import OUTPUTS, linearize
-from xr3model.params import CraftParams
-from xr3model.series import db
 from xr3model.model.trim import trim
+from xr3model.params import CraftParams
+from xr3model.sea import waves
+from xr3model.series import db
 
 #: Complex response variables of :func:`frequency_response`.
 RESPONSES = ("heave", "heave_rate", "heave_acceleration", "pitch", "pitch_rate", "pitch_acceleration", "pbbar")

@@ -28,8 +28,8 @@ import numpy as np
 from scipy import signal, stats
 
 from xr3model.frequency import irregular
-from xr3model.sea import seaway, waves
 from xr3model.params import FPS_PER_KNOT, CraftParams
+from xr3model.sea import seaway, waves
 
 #: Correlation of overlapping Hann segments at 50 % overlap (Welch 1967).
 HANN_OVERLAP_RHO = 0.167

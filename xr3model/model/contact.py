@@ -21,13 +21,12 @@ residual of a local force that is then small.
 from __future__ import annotations
 
 import functools
-
 from dataclasses import dataclass
 
 import numpy as np
 
-from xr3model.sea import waves
 from xr3model.params import CraftParams
+from xr3model.sea import waves
 
 #: Hull stations for the wave integrals; 81 put the sampling error of (V-12) below 1e-4 up to k L/2 = 3π.
 STATIONS = 81

@@ -14,8 +14,8 @@ import xarray as xr
 from scipy.optimize import linear_sum_assignment
 
 from xr3model.model.linear import linearize, name_modes
-from xr3model.params import CraftParams
 from xr3model.model.trim import TrimError, trim
+from xr3model.params import CraftParams
 
 MODES = ("heave-pressure", "pitch", "real")
 PER_MODE = ("omega_n_rad_s", "zeta", "mode_eigenvalue_real", "mode_eigenvalue_imag")

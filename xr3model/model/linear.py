@@ -21,11 +21,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from xr3model.model import forces
-from xr3model.params import CraftParams
 from xr3model.model.trim import OperatingPoint
+from xr3model.params import CraftParams
 
 if TYPE_CHECKING:                                      # python-control costs 0.9 s to import (scipy.signal);
-    import control                                     # most studies never build a StateSpace
+    import control  # most studies never build a StateSpace
 
 #: The thesis's 9-state vector (Fig 4), in order.
 THESIS_STATE = ("z", "zdot", "z2dot", "theta", "omega", "alfa", "pbbar", "mb", "mbdot")

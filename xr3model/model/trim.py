@@ -199,7 +199,7 @@ def _search_box(p: CraftParams, pbbar: float):
                                      method="trf", xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=200)
         return np.array(box_point(p, sol.x[0] * depth, sol.x[1]), dtype=float)
 
-    from scipy import ndimage                                # 0.3 s to import, for this fallback only
+    from scipy import ndimage  # 0.3 s to import, for this fallback only
     m, f, d, th, r = _grid_residuals(p, pbbar)
     count[0] += d.size
     size = np.where(np.all(np.isfinite(r), axis=0), _size(p, r), np.inf)

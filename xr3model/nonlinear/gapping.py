@@ -33,8 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from xr3model.model import forces
 from xr3model.frequency import forcing
+from xr3model.model import forces
 from xr3model.model.linear import LinearModel
 
 #: z, ż, θ, ω, M_b rows of the minimal state

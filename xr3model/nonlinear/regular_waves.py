@@ -17,13 +17,13 @@ import numpy as np
 import xarray as xr
 
 from xr3model.model import contact
-from xr3model.timedomain import ensemble
-from xr3model.nonlinear import gapping
-from xr3model.sea import waves
 from xr3model.model.linear import linearize, numerical_jacobian
-from xr3model.params import CraftParams
-from xr3model.timedomain.simulate import forced_state
 from xr3model.model.trim import trim
+from xr3model.nonlinear import gapping
+from xr3model.params import CraftParams
+from xr3model.sea import waves
+from xr3model.timedomain import ensemble
+from xr3model.timedomain.simulate import forced_state
 
 #: Where the wave runs start (:func:`experiment`).
 START = ("predicted", "cycle", "trim")

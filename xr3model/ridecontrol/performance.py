@@ -17,9 +17,9 @@ import numpy as np
 import scipy.linalg
 from scipy import special
 
-from xr3model.ridecontrol.plant import (MEASUREMENTS, OUTPUTS, WAVE_INPUTS, Plant, Sea, design_frequencies,
-                                        wave_inputs)
+from xr3model.ridecontrol.plant import MEASUREMENTS, OUTPUTS, WAVE_INPUTS, Plant, Sea, design_frequencies, wave_inputs
 from xr3model.sea import spectra
+
 
 @dataclass(frozen=True)
 class ControllerMatrices:

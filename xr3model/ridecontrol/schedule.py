@@ -17,8 +17,8 @@ import numpy as np
 
 from xr3model.params import CraftParams
 from xr3model.ridecontrol.design import design
-from xr3model.ridecontrol.performance import ControllerMatrices
 from xr3model.ridecontrol.digital import DigitalController, digital_from, discretize
+from xr3model.ridecontrol.performance import ControllerMatrices
 
 
 @dataclass(frozen=True)

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from xr3model.sea import spectra, waves
 from xr3model.params import CraftParams
+from xr3model.sea import spectra, waves
 
 
 @dataclass(frozen=True, eq=False)

@@ -27,8 +27,8 @@ from functools import lru_cache
 import numpy as np
 from scipy import integrate, special
 
-from xr3model.sea import waves
 from xr3model.params import FPS_PER_KNOT, CraftParams
+from xr3model.sea import waves
 
 SPECTRA = ("jonswap", "ittc")
 #: Metres per foot (DNV's T_p/√H_s is in s/√m).

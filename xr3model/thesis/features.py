@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from functools import partial
 
 from xr3model.thesis import reductions
-from xr3model.thesis.evaluate import feature_status as status   # noqa: F401  (the rule's verdict, written there)
+from xr3model.thesis.evaluate import feature_status as status  # noqa: F401  (the rule's verdict, written there)
 from xr3model.thesis.grids import G_THESIS, L_THESIS, encounter
 from xr3model.thesis.tolerance import SEARCH
 

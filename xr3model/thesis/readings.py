@@ -26,6 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import lru_cache
 
+
 @dataclass(frozen=True)
 class Reading:
     """A reading of an unclear or conflicting source (book page *Reading the source*).

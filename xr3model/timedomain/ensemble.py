@@ -74,10 +74,10 @@ import numpy as np
 from scipy.integrate import RK23, RK45
 
 from xr3model.model import contact, forces, plenum
+from xr3model.model.trim import trim
+from xr3model.params import FPS_PER_KNOT, CraftParams
 from xr3model.sea import waves
 from xr3model.series import dominant_frequency, wave_lines
-from xr3model.params import FPS_PER_KNOT, CraftParams
-from xr3model.model.trim import trim
 
 #: Embedded Runge–Kutta pairs (FSAL), their tableaux taken from scipy: Bogacki–Shampine 3(2) and
 #: Dormand–Prince 5(4).

@@ -16,8 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from xr3model.model import contact, forces, plenum
 from xr3model.frequency import forcing
+from xr3model.model import contact, forces, plenum
 from xr3model.params import CraftParams
 from xr3model.sea import waves
 from xr3model.sea.seaway import IrregularSea, component_series

@@ -16,13 +16,13 @@ import numpy as np
 import xarray as xr
 from scipy.integrate import solve_ivp
 
-from xr3model.model import contact, forces, plenum
 from xr3model.frequency import forcing
+from xr3model.model import contact, forces, plenum
+from xr3model.model.linear import LinearModel, linearize
+from xr3model.model.trim import OperatingPoint, trim
+from xr3model.params import CraftParams
 from xr3model.sea import waves
 from xr3model.series import dominant_frequency, wave_lines
-from xr3model.model.linear import LinearModel, linearize
-from xr3model.params import CraftParams
-from xr3model.model.trim import OperatingPoint, trim
 
 #: The quantities the thesis plots in Figs 5–14.
 SERIES = ("pbbar_lbf_ft2", "z2dot_ft_s2", "draft_in", "omega_deg_s", "theta_deg")
@@ -53,7 +53,7 @@ def weight_step(p: CraftParams, wstep_lbf: float = 100.0, t_end_s: float = 3.0, 
     if not -p.weight_lbf < wstep_lbf < p.weight_lbf:
         raise ValueError(f"wstep_lbf={wstep_lbf!r} must lie in (-weight_lbf, weight_lbf) = "
                          f"(-{p.weight_lbf:g}, {p.weight_lbf:g}) lbf")
-    import control                                               # 0.9 s to import: only where it is used
+    import control  # 0.9 s to import: only where it is used
     op = trim(p, trim_method)
     after = p.replace(weight_lbf=p.weight_lbf - wstep_lbf)       # M = (W − W_step)/G, as the listing
     lm = linearize(op, after)

@@ -8,14 +8,14 @@ from dataclasses import dataclass
 import pandas as pd
 import xarray as xr
 
-from xr3model.sea import waves
 from xr3model.frequency.forcing import predicted_nulls
-from xr3model.params import CraftParams
-from xr3model.series import db, peak_frequency
 from xr3model.frequency.response import frequency_response
-from xr3model.study.settings import setting
-from xr3model.study.registry import finish
+from xr3model.params import CraftParams
+from xr3model.sea import waves
+from xr3model.series import db, peak_frequency
 from xr3model.study.chapters.grids import EncounterGrid
+from xr3model.study.registry import finish
+from xr3model.study.settings import setting
 
 
 @dataclass(frozen=True)

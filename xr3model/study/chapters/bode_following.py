@@ -9,13 +9,13 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from xr3model.sea import waves
-from xr3model.study.io import craft_params
-from xr3model.params import CraftParams
 from xr3model.frequency.response import frequency_response
-from xr3model.study.settings import setting
-from xr3model.study.registry import finish
+from xr3model.params import CraftParams
+from xr3model.sea import waves
 from xr3model.study.chapters.grids import IncidentGrid
+from xr3model.study.io import craft_params
+from xr3model.study.registry import finish
+from xr3model.study.settings import setting
 
 
 @dataclass(frozen=True)

@@ -13,11 +13,11 @@ import pandas as pd
 import xarray as xr
 
 from xr3model.study import claims_table, io
+from xr3model.study.settings import StudySettings
 from xr3model.thesis.checks import headline_counts
 from xr3model.thesis.evaluate import STATUSES, feature_table
 from xr3model.thesis.readings import READINGS
 from xr3model.thesis.tolerance import TOLERANCE_CLASSES
-from xr3model.study.settings import StudySettings
 
 
 @dataclass(frozen=True)

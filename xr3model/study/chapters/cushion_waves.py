@@ -15,13 +15,13 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from xr3model.sea import waves
-from xr3model.thesis import statements
-from xr3model.params import CraftParams
 from xr3model.frequency.response import frequency_response
-from xr3model.study.settings import setting
-from xr3model.study.registry import finish
+from xr3model.params import CraftParams
+from xr3model.sea import waves
 from xr3model.study.chapters.grids import EncounterGrid
+from xr3model.study.registry import finish
+from xr3model.study.settings import setting
+from xr3model.thesis import statements
 
 #: ch. V.E.1: the linear model's deficit to Loads and Motions in heave and pitch (dB, 10 log10), by speed.
 THESIS_HEAVE_GAP_DB = {10.0: 15.0, 20.0: 12.0, 30.0: 12.0}

@@ -12,8 +12,8 @@ import xarray as xr
 
 from xr3model.nonlinear import gapping, regular_waves
 from xr3model.params import CraftParams
-from xr3model.study.settings import StudySettings, setting
 from xr3model.study.registry import finish
+from xr3model.study.settings import StudySettings, setting
 from xr3model.study.workers import executor
 
 
@@ -56,7 +56,7 @@ def gap_element(ratio) -> xr.Dataset:
     and the centred case against python-control's ``describing_function``."""
     n1_c, mean_c = gapping.gap_describing_function(1.0, 1.0 / ratio)
     numeric = [gapping.first_harmonic(lambda r: np.maximum(0.0, -r), 1.0, 1.0 / x) for x in ratio]
-    import control                                     # 1.2 s to import: not for every import of the chapter
+    import control  # 1.2 s to import: not for every import of the chapter
     centred = complex(np.ravel(control.describing_function(lambda r: np.maximum(0.0, -r), 1.0))[0])
     return xr.Dataset({"n1_closed": ("a_over_r0", n1_c), "n1_numeric": ("a_over_r0", [n[1].real for n in numeric]),
                        "mean_gap_closed": ("a_over_r0", mean_c), "mean_gap_numeric": ("a_over_r0", [n[0] for n in numeric]),

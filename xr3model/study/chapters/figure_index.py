@@ -9,8 +9,8 @@ from pathlib import Path
 import xarray as xr
 
 from xr3model.study import io
-from xr3model.thesis.figures import FIGURES, book_anchor
 from xr3model.study.settings import StudySettings
+from xr3model.thesis.figures import FIGURES, book_anchor
 
 
 @dataclass(frozen=True)

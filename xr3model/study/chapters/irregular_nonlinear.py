@@ -19,16 +19,16 @@ import numpy as np
 import xarray as xr
 
 from xr3model.frequency import irregular
-from xr3model.sea import seaway, spectra, waves
-from xr3model.timedomain import irregular_runs
 from xr3model.model.linear import linearize
+from xr3model.model.trim import trim
 from xr3model.params import CraftParams
 from xr3model.ridecontrol.plant import TRIAL_SEA
-from xr3model.study.settings import setting
-from xr3model.study.registry import finish
-from xr3model.model.trim import trim
+from xr3model.sea import seaway, spectra, waves
 from xr3model.study.chapters.irregular_seas import CRAFT, _component_responses, contact_r0  # noqa: F401  (CRAFT: this study's craft)
 from xr3model.study.chapters.seas import SeaSettings
+from xr3model.study.registry import finish
+from xr3model.study.settings import setting
+from xr3model.timedomain import irregular_runs
 
 
 @dataclass(frozen=True)

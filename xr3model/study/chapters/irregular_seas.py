@@ -31,15 +31,15 @@ import numpy as np
 import xarray as xr
 
 from xr3model.frequency import habitability, irregular
-from xr3model.sea import seaway, spectra, waves
-from xr3model.timedomain import irregular_runs
 from xr3model.model.forces import end_drafts
 from xr3model.model.linear import linearize
-from xr3model.params import CraftParams
-from xr3model.study.settings import setting
-from xr3model.study.registry import finish
 from xr3model.model.trim import trim
+from xr3model.params import CraftParams
+from xr3model.sea import seaway, spectra, waves
 from xr3model.study.chapters.seas import SeaSettings
+from xr3model.study.registry import finish
+from xr3model.study.settings import setting
+from xr3model.timedomain import irregular_runs
 
 #: JONSWAP γ of the reference-sea table: DNV-RP-C205 §3.5.5.5's for the trial sea, and the JONSWAP mean.
 GAMMAS = (1.0, 3.3)

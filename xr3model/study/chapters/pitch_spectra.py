@@ -7,11 +7,11 @@ from dataclasses import dataclass
 
 import xarray as xr
 
-from xr3model.params import CraftParams
 from xr3model.frequency.response import frequency_response
-from xr3model.study.settings import setting
-from xr3model.study.registry import finish
+from xr3model.params import CraftParams
 from xr3model.study.chapters.grids import IncidentGrid
+from xr3model.study.registry import finish
+from xr3model.study.settings import setting
 
 #: ch. VI: the trial runs were made at 15 kts.
 CRAFT = {"speed_kts": 15.0}

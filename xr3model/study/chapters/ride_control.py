@@ -27,28 +27,46 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import control
 import numpy as np
 import pandas as pd
 import xarray as xr
 
-import control
-
-from xr3model.ridecontrol.plant import (MEASUREMENTS, OUTPUTS, STATE, TRIAL_SEA, Actuator, Sea, actuated_plant,
-                                        design_frequencies, wave_inputs)
-from xr3model.ridecontrol.estimator import Sensors
-from xr3model.ridecontrol.design import INPUT_NOISE_RAD2_S, Design, Weights, design as lqg_design, design_states
-from xr3model.ridecontrol.performance import (closed_loop_matrices, gaussian_exceedance, loop_frequency_response,
-                                              loop_transfer, margins, noise_variance, responses, statistics)
-from xr3model.ridecontrol.digital import digital_loop_frequency_response, sampled_pole_radius, zoh
-from xr3model.ridecontrol.schedule import Schedule, schedule as lqg_schedule
-from xr3model.ridecontrol.runs import closed_loop_runs
-from xr3model.sea import spectra, waves
 from xr3model.model.forces import end_drafts
 from xr3model.model.linear import linearize
-from xr3model.params import CraftParams
-from xr3model.study.settings import StudySettings, setting
-from xr3model.study.registry import finish
 from xr3model.model.trim import trim
+from xr3model.params import CraftParams
+from xr3model.ridecontrol.design import INPUT_NOISE_RAD2_S, Design, Weights, design_states
+from xr3model.ridecontrol.design import design as lqg_design
+from xr3model.ridecontrol.digital import digital_loop_frequency_response, sampled_pole_radius, zoh
+from xr3model.ridecontrol.estimator import Sensors
+from xr3model.ridecontrol.performance import (
+    closed_loop_matrices,
+    gaussian_exceedance,
+    loop_frequency_response,
+    loop_transfer,
+    margins,
+    noise_variance,
+    responses,
+    statistics,
+)
+from xr3model.ridecontrol.plant import (
+    MEASUREMENTS,
+    OUTPUTS,
+    STATE,
+    TRIAL_SEA,
+    Actuator,
+    Sea,
+    actuated_plant,
+    design_frequencies,
+    wave_inputs,
+)
+from xr3model.ridecontrol.runs import closed_loop_runs
+from xr3model.ridecontrol.schedule import Schedule
+from xr3model.ridecontrol.schedule import schedule as lqg_schedule
+from xr3model.sea import spectra, waves
+from xr3model.study.registry import finish
+from xr3model.study.settings import StudySettings, setting
 
 #: The listing-3 fin is the actuator, so it is fitted (S = 5 ft²); the passive fin is the open loop.
 CRAFT = {"fin_area_ft2": 5.0}

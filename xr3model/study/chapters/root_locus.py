@@ -10,12 +10,12 @@ import pandas as pd
 import xarray as xr
 
 from xr3model.model import eigen
-from xr3model.series import zero_crossings
 from xr3model.model.linear import linearize
-from xr3model.params import CraftParams
-from xr3model.study.settings import StudySettings, setting
-from xr3model.study.registry import finish
 from xr3model.model.trim import trim
+from xr3model.params import CraftParams
+from xr3model.series import zero_crossings
+from xr3model.study.registry import finish
+from xr3model.study.settings import StudySettings, setting
 
 
 @dataclass(frozen=True)

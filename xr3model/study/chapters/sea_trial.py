@@ -31,12 +31,12 @@ import xarray as xr
 from scipy.signal import resample_poly
 
 from xr3model.frequency import irregular, trial
-from xr3model.sea import seaway, spectra, waves
 from xr3model.nonlinear.regular_waves import exact_model, stable_cycle
 from xr3model.params import CraftParams
-from xr3model.study.settings import setting
-from xr3model.study.registry import finish
+from xr3model.sea import seaway, spectra, waves
 from xr3model.study.chapters.seas import SeaSettings
+from xr3model.study.registry import finish
+from xr3model.study.settings import setting
 
 CRAFT = {"speed_kts": 15.0}
 DEG = 180 / np.pi

@@ -8,6 +8,7 @@ from xr3model.ridecontrol.plant import TRIAL_SEA
 from xr3model.sea import spectra
 from xr3model.study.settings import StudySettings, setting
 
+
 @dataclass(frozen=True)
 class SeaSettings(StudySettings):
     """A sea of a spectrum of ``spectra.SPECTRA`` with H_s, T_p and (JONSWAP) γ; checked against the

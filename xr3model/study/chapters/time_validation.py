@@ -26,10 +26,10 @@ import xarray as xr
 
 from xr3model.model.eigen import MODES
 from xr3model.params import FPS_PER_KNOT, CraftParams
+from xr3model.study.registry import finish
 from xr3model.study.settings import StudySettings, setting
 from xr3model.thesis import statements
 from xr3model.timedomain.simulate import relative_error_pct, step_dataset, weight_step
-from xr3model.study.registry import finish
 
 
 @dataclass(frozen=True)

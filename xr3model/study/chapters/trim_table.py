@@ -15,11 +15,11 @@ import xarray as xr
 from xr3model.model import eigen
 from xr3model.model.forces import STATE
 from xr3model.model.linear import linearize, numerical_jacobian
+from xr3model.model.trim import trim
 from xr3model.params import FPS_PER_KNOT, CraftParams
+from xr3model.study.registry import finish
 from xr3model.study.settings import StudySettings, setting
 from xr3model.thesis import statements
-from xr3model.study.registry import finish
-from xr3model.model.trim import trim
 
 #: The time-domain listing's speed card, PARAMETER ... V=33. (ft/s; that listing has no V=1.68*V line).
 LISTING_SPEED_KTS = 33.0 / FPS_PER_KNOT

@@ -8,12 +8,12 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from xr3model.sea import waves
 from xr3model.frequency.forcing import predicted_nulls, wave_integrals
-from xr3model.params import CraftParams
 from xr3model.frequency.response import frequency_response
-from xr3model.study.settings import StudySettings, setting
+from xr3model.params import CraftParams
+from xr3model.sea import waves
 from xr3model.study.registry import finish
+from xr3model.study.settings import StudySettings, setting
 
 
 @dataclass(frozen=True)

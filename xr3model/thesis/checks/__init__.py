@@ -19,14 +19,22 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from xr3model.thesis.checks import (bode_ahead, describing_function, pitch_spectra, ride_control, root_locus, time_validation,
-                                    trim_table, wavelength_nulls)
-from xr3model.thesis.evaluate import COLUMNS, STATUSES, Check, Result, counts, evaluate_check, name_siblings
 from xr3model.thesis import calibration as _calibration
 from xr3model.thesis import evaluate as _evaluate
 from xr3model.thesis import features as _features
 from xr3model.thesis import readings as _readings
 from xr3model.thesis import reductions as _reductions
+from xr3model.thesis.checks import (
+    bode_ahead,
+    describing_function,
+    pitch_spectra,
+    ride_control,
+    root_locus,
+    time_validation,
+    trim_table,
+    wavelength_nulls,
+)
+from xr3model.thesis.evaluate import COLUMNS, STATUSES, Check, Result, counts, evaluate_check, name_siblings
 from xr3model.thesis.readings import CHOSEN, ChecksReading
 
 __all__ = ["CHECKS", "COLUMNS", "STATUSES", "Check", "Result", "counts", "evaluate_check", "headline", "studies", "table",

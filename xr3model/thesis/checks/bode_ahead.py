@@ -13,8 +13,20 @@ from xr3model.series import slope_per_octave
 from xr3model.thesis import statements
 from xr3model.thesis.evaluate import Check, Result
 from xr3model.thesis.grids import G_THESIS, GRID_V, SPAN_V, ahead_axis, omega_i_range
-from xr3model.thesis.reductions import (curve, encounter_at, extrema, feature, flat_top, incident_at, null, on_grid, quoted,
-                                        resonance, sharp, wavelength_at)
+from xr3model.thesis.reductions import (
+    curve,
+    encounter_at,
+    extrema,
+    feature,
+    flat_top,
+    incident_at,
+    null,
+    on_grid,
+    quoted,
+    resonance,
+    sharp,
+    wavelength_at,
+)
 from xr3model.thesis.tolerance import DB_MARGIN, LEVEL_MARGIN_DB, PROMINENCE_WINDOW, SLOPE_MARGIN_DB_PER_OCTAVE
 
 STUDY = "bode_ahead"

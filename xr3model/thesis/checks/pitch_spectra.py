@@ -11,8 +11,21 @@ from xr3model.params import FPS_PER_KNOT
 from xr3model.thesis import statements
 from xr3model.thesis.evaluate import Check, Result
 from xr3model.thesis.grids import G_THESIS, GRID_VI, GRID_VI_FOLLOWING, SPAN_VI, Axis, encounter
-from xr3model.thesis.reductions import (curve, encounter_at, extrema, feature, flat_top, null, on_grid, quoted, resonance, sharp,
-                                        significant_extrema, wavelength_at, width_3db)
+from xr3model.thesis.reductions import (
+    curve,
+    encounter_at,
+    extrema,
+    feature,
+    flat_top,
+    null,
+    on_grid,
+    quoted,
+    resonance,
+    sharp,
+    significant_extrema,
+    wavelength_at,
+    width_3db,
+)
 from xr3model.thesis.tolerance import APPROX, DB_MARGIN, digits_interval, width_margin
 
 STUDY = "pitch_spectra"

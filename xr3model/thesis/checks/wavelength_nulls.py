@@ -10,7 +10,15 @@ import numpy as np
 
 from xr3model.thesis import statements
 from xr3model.thesis.evaluate import Check, Result
-from xr3model.thesis.grids import G_THESIS, GRID_V, L_THESIS, ahead_axis, incident_ahead, l_over_lambda_range, omega_i_range
+from xr3model.thesis.grids import (
+    G_THESIS,
+    GRID_V,
+    L_THESIS,
+    ahead_axis,
+    incident_ahead,
+    l_over_lambda_range,
+    omega_i_range,
+)
 from xr3model.thesis.reductions import curve, encounter_at, extrema, feature, l_over_lambda_at, null, quoted, sharp
 from xr3model.thesis.tolerance import APPROX, SEARCH
 
