@@ -10,7 +10,6 @@ a claim whose status changes fails here until the verdicts are regenerated on pu
 
 import math
 import re
-from importlib import resources
 from functools import lru_cache
 from pathlib import Path
 

@@ -55,8 +55,8 @@ def test_trim_options_reach_the_model(capsys):
     (["trim", "--xcg-ft", "11"], "xcg_ft=11.0 is off the hull", 2),
     (["trim", "--wieght-lbf", "6000"], "unrecognized arguments", 2),
     (["trim", "--weight-lbf", "19000"], "cushion cannot lift", 1),
-    (["studies", "run", "no_such_study"], "unknown study 'no_such_study'", 1),
-    (["studies", "run", "trim_table", "-p", "weight", "6000"], "has no parameter 'weight'", 1),
+    (["studies", "run", "no_such_study"], "unknown study 'no_such_study'", 2),
+    (["studies", "run", "trim_table", "-p", "weight", "6000"], "has no parameter 'weight'", 2),
     (["frobnicate"], "invalid choice", 2),
 ])
 def test_bad_arguments_give_one_line_and_an_exit_code(capsys, args, words, code):

@@ -160,7 +160,8 @@ def test_a_chapter_made_from_other_inputs_is_stale(short_chapter, tmp_path):
 
 
 def test_a_killed_run_leaves_no_half_executed_chapter(tmp_path):
-    """SIGKILL of the runner in the middle of a study: the chapter in place is the previous one or none."""
+    """SIGKILL of the runner in the middle of a study: the chapter in place is the previous one or none, and the
+    next run (``runner.run`` calls ``_sweep_partials`` first) clears the scratch notebook and kernel sockets."""
     import signal
     import time
     chapters = tmp_path / "chapters"
@@ -168,11 +169,12 @@ def test_a_killed_run_leaves_no_half_executed_chapter(tmp_path):
             f"runner.run('time_validation', {{'t_end_s': 60.0, 'dt_s': 0.05}}, output=Path({str(chapters / 'tv.ipynb')!r}), "
             f"results_dir=Path({str(tmp_path / 'results')!r}))")
     proc = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
+    sockets = lambda: list(Path(tempfile.gettempdir()).glob(f"xr3-kernel-{proc.pid}-*"))
     try:
-        deadline = time.time() + 120
-        while time.time() < deadline and not list(chapters.glob(".*.partial.ipynb")):
-            time.sleep(0.2)
-        time.sleep(3.0)                                                  # papermill has written cells by now
+        deadline = time.time() + 120                                     # the kernel has started and is computing
+        while time.time() < deadline and not any(Path(s, "kernel.log").exists() for s in sockets()):
+            time.sleep(0.1)
+        time.sleep(1.0)
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait(timeout=30)
     finally:
@@ -180,11 +182,9 @@ def test_a_killed_run_leaves_no_half_executed_chapter(tmp_path):
             os.killpg(proc.pid, signal.SIGKILL)
     assert not (chapters / "tv.ipynb").exists()
     assert not (tmp_path / "results" / "time_validation.nc").exists()
-    sockets = lambda: list(Path(tempfile.gettempdir()).glob(f"xr3-kernel-{proc.pid}-*"))
-    assert sockets()                                                     # the killed runner's kernel sockets
-    runner.run("time_validation", {"t_end_s": 0.3, "dt_s": 0.1}, output=chapters / "tv.ipynb",
-               results_dir=tmp_path / "results")                         # the next run clears the debris
-    assert [p.name for p in chapters.iterdir()] == ["tv.ipynb"]
+    # the killed runner's debris is in its own temporary folder, not in the chapters folder (issue 27, item 7)
+    assert sockets() and not list(chapters.iterdir())
+    runner._sweep_partials(chapters)                                     # what the next run does first
     assert not sockets()
 
 

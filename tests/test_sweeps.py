@@ -14,6 +14,8 @@ import pytest
 from xr3model.pipeline import cli, runner, sweeps
 from xr3model.study import io
 
+from processes import alive, descendants
+
 
 def test_parse_values():
     assert sweeps.parse_values("speed_kts", "10,20,30") == [10, 20, 30]
@@ -186,40 +188,6 @@ def test_repeated_values_are_refused_up_front():
     assert "speed_kts='10:10:3' repeats the value 10" in out.stderr
 
 
-def _process_table() -> dict[int, tuple[int, str]]:
-    """pid → (parent pid, start time) of every process, from /proc."""
-    table = {}
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                stat = Path(f"/proc/{entry}/stat").read_text()
-            except OSError:
-                continue
-            fields = stat[stat.rindex(")") + 2:].split()
-            table[int(entry)] = (int(fields[1]), fields[19])
-    return table
-
-
-def _descendants(pid: int) -> dict[int, str]:
-    table, found, todo = _process_table(), {}, [pid]
-    while todo:
-        parent = todo.pop()
-        for child, (ppid, start) in table.items():
-            if ppid == parent and child not in found:
-                found[child] = start
-                todo.append(child)
-    return found
-
-
-def _alive(pid: int, start: str) -> bool:
-    try:
-        stat = Path(f"/proc/{pid}/stat").read_text()
-    except OSError:
-        return False
-    fields = stat[stat.rindex(")") + 2:].split()
-    return fields[0] != "Z" and fields[19] == start                            # not a zombie, not a reused pid
-
-
 def _cmdline(pid: int) -> str:
     try:
         return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
@@ -236,7 +204,7 @@ def test_a_killed_sweep_takes_its_workers_with_it(tmp_path):
     try:
         deadline = time.monotonic() + 90
         while time.monotonic() < deadline and proc.poll() is None:             # both points' workers running
-            family.update(_descendants(proc.pid))
+            family.update(descendants(proc.pid))
             if len(family) >= 2:
                 break
             time.sleep(0.2)
@@ -245,16 +213,16 @@ def test_a_killed_sweep_takes_its_workers_with_it(tmp_path):
         proc.kill()
         proc.wait()
         deadline = time.monotonic() + 8
-        while time.monotonic() < deadline and any(_alive(p, s) for p, s in family.items()):
+        while time.monotonic() < deadline and any(alive(p, s) for p, s in family.items()):
             time.sleep(0.2)
-        survivors = {p: _cmdline(p)[:80] for p, s in family.items() if _alive(p, s)}
+        survivors = {p: _cmdline(p)[:80] for p, s in family.items() if alive(p, s)}
         assert not survivors, f"outlived the killed sweep: {survivors}"
     finally:
         if proc.poll() is None:
             proc.kill()
             proc.wait()
         for pid, start in family.items():
-            if _alive(pid, start):
+            if alive(pid, start):
                 os.kill(pid, signal.SIGKILL)
 
 
@@ -265,3 +233,4 @@ def test_an_unreachable_scheduler_is_one_line_within_seconds(tmp_path):
     assert time.monotonic() - started < 25
     assert out.returncode == 1 and out.stderr.count("\n") == 1, out.stderr
     assert out.stderr.startswith("error: cannot reach the dask scheduler at tcp://127.0.0.1:1")
+    assert list(tmp_path.iterdir()) == []                                      # nothing written

@@ -5,11 +5,13 @@
     xr3 studies sync [--check]  regenerate the notebooks' parameters cells
     xr3 studies run [NAME …] [-p NAME VALUE …]
     xr3 sweep STUDY -p NAME 10,20,30 -p NAME 6000:7000:5 [--workers 2 | --scheduler ADDRESS]
-    xr3 claims [table --results DIR | sensitivity --params FILE]   the claims on a folder of datasets; the alternatives
+    xr3 claims [table --results DIR | sensitivity [--params FILE --out FILE]]   the claims on a folder of datasets; the alternatives
     xr3 book
     xr3 all [--force]          every study whose inputs changed (thesis defaults), then the book
 
-Bad arguments give a one-line error and exit status 2; a failed computation exits 1.
+Bad arguments give a one-line error and exit status 2, before anything is written; a failed computation exits
+1; a Ctrl-C (or SIGTERM) stops the command within seconds with one line saying what is finished and what is as it
+was, and exits 130.
 """
 
 from __future__ import annotations
@@ -37,12 +39,20 @@ def _fail(message: str, code: int) -> int:
     return code
 
 
-def _value(text: str):
-    """A -p value: a Python literal (number, list, quoted string), else the text itself."""
+def _value(text: str, name: str = "the value"):
+    """A -p value: a Python literal (number, list, quoted string), else the text itself.  ``20,30`` (a tuple to
+    Python) is the list [20, 30]; a set, which has no order, is refused in one line."""
     try:
-        return ast.literal_eval(text)
-    except (ValueError, SyntaxError):
+        value = ast.literal_eval(text)
+    except (ValueError, SyntaxError, MemoryError, RecursionError):
         return text
+    if isinstance(value, tuple):
+        return list(value)
+    if isinstance(value, (set, frozenset, dict)):
+        kind = "a set has no order" if not isinstance(value, dict) else "a dict is no list"
+        raise runner.ParameterError(f"-p {name} {text}: {kind}; give a list, e.g. "
+                                    f"'[{', '.join(map(repr, sorted(value, key=repr)))}]'")
+    return value
 
 
 def _trim(args) -> int:
@@ -79,11 +89,31 @@ def _shown(path: Path) -> str:
         return str(path)
 
 
+def _once(pairs) -> list:
+    """The ``-p NAME VALUE`` pairs, or a ParameterError for a name given twice (the last would silently win)."""
+    seen = {}
+    for name, value in pairs:
+        if name in seen:
+            raise runner.ParameterError(f"-p {name} is given twice ({seen[name]!r} and {value!r}): give each "
+                                        "parameter once")
+        seen[name] = value
+    return list(pairs)
+
+
 def _studies_run(args) -> int:
     names = args.names or runner.available()
-    params = {name: _value(value) for name, value in args.p}
-    for name in names:
-        out = runner.run(name, params)
+    params = {name: _value(value, name) for name, value in _once(args.p)}
+    # every study named gets every -p; with none named (all of them), a gathering page gets only results_dir
+    given = {name: params if args.names or name not in runner.GATHERING else
+             {k: v for k, v in params.items() if k == "results_dir"} for name in names}
+    for name in names:                            # every study's parameters checked before the first one runs
+        runner.check(name, given[name], folders=False)
+    for i, name in enumerate(names):
+        try:
+            out = runner.run(name, given[name])
+        except runner.Interrupted as err:
+            finished = f"; finished before it: {', '.join(names[:i])}" if i else ""
+            raise runner.Interrupted(f"{err}{finished}") from None
         print(f"{name}: {_shown(out)}")
     return 0
 
@@ -109,9 +139,9 @@ def _studies_sync(args) -> int:
 def _sweep(args) -> int:
     from xr3model.pipeline import sweeps
     settings = {}
-    for name, value in args.p:
+    for name, value in _once(args.p):
         literal = value.strip().startswith(("[", "'", '"'))
-        settings[name] = value if ("," in value or ":" in value) and not literal else _value(value)
+        settings[name] = value if ("," in value or ":" in value) and not literal else _value(value, name)
     out = sweeps.sweep(args.study, settings, out_dir=args.out, workers=args.workers, scheduler=args.scheduler)
     print(f"sweep {args.study}: {out}")
     return 0
@@ -119,16 +149,42 @@ def _sweep(args) -> int:
 
 def _claims(args) -> int:
     if args.action == "sensitivity":
+        params = {} if args.params is None else _params_file(args.params)
+        if args.params is not None and args.out is None:
+            raise runner.ParameterError("xr3 claims sensitivity --params FILE: give --out FILE too (the package's table "
+                                        "is the one for the book's run, the thesis defaults)")
+        if args.out is not None:
+            runner.writable(Path(args.out).resolve().parent, "--out")
         from xr3model.study.sensitivity import write_sensitivity
-        if args.params is None:
-            raise SystemExit("xr3 claims sensitivity: --params FILE is required (a JSON of per-study parameters, "
-                             "e.g. tests/golden/params.json)")
-        print(f"sensitivity: {_shown(write_sensitivity(json.loads(args.params.read_text())))}")
+        print(f"sensitivity: {_shown(write_sensitivity(params, args.out))}")
     else:
+        if not Path(args.results).is_dir():
+            raise runner.ParameterError(f"--results {_shown(args.results)}: "
+                                        f"{'not a folder' if Path(args.results).exists() else 'no such folder'}; "
+                                        "give the folder of the studies' datasets (results, or tests/golden)")
         from xr3model.study.claims_table import evaluate
-        from xr3model.thesis.evaluate import headline
+        from xr3model.thesis.checks import headline
         print(headline(evaluate(args.results)))
     return 0
+
+
+def _params_file(path: Path) -> dict:
+    """The ``--params`` JSON of ``xr3 claims sensitivity``: {study: {name: value}}, every name and value checked
+    (:func:`runner.check`), or a one-line ParameterError, before anything runs."""
+    try:
+        params = json.loads(Path(path).read_text())
+    except OSError as err:
+        raise runner.ParameterError(f"--params {_shown(path)} cannot be read: {err.strerror or err}") from None
+    except (UnicodeDecodeError, ValueError) as err:
+        raise runner.ParameterError(f"--params {_shown(path)} is not JSON: {err}") from None
+    if isinstance(params, dict):                  # "_comment" and the like: notes, not studies
+        params = {k: v for k, v in params.items() if not str(k).startswith("_")}
+    if not isinstance(params, dict) or not all(isinstance(v, dict) for v in params.values()):
+        raise runner.ParameterError(f"--params {_shown(path)} must be a JSON object of studies, each an object of "
+                                    'parameters, e.g. {"trim_table": {"weight_lbf": 7000}}')
+    for study, values in params.items():
+        runner.check(study, values, folders=False)
+    return params
 
 
 def _book(args, current=()) -> int:
@@ -188,12 +244,15 @@ def parser() -> argparse.ArgumentParser:
     c = sub.add_parser("claims", help="the thesis's claims on a folder of study datasets; the alternative readings")
     c.add_argument("action", nargs="?", default="table", choices=("table", "sensitivity"),
                    help="table: print the counts of the claims on the datasets of --results; sensitivity: re-run the "
-                   "studies at every alternative reading with the parameters of --params and store "
+                   "studies at every alternative reading at the thesis defaults (the book's run) and store "
                    "xr3model/data/claims_sensitivity.csv")
     c.add_argument("--results", type=Path, default=Path("results"), metavar="DIR",
                    help="folder of the studies' datasets <study>.nc (default results; tests/golden for the golden ones)")
     c.add_argument("--params", type=Path, default=None, metavar="FILE",
-                   help="sensitivity: a JSON of per-study parameters (pass tests/golden/params.json)")
+                   help="sensitivity: a JSON of per-study parameters (default: the thesis defaults, the book's run, "
+                   "stored in the package; with --params, also --out)")
+    c.add_argument("--out", type=Path, default=None, metavar="FILE",
+                   help="sensitivity: where to write the table (default: the package's, for the defaults)")
     c.set_defaults(func=_claims)
     sub.add_parser("book", help="build the book from the executed studies").set_defaults(func=_book)
     a = sub.add_parser("all", help="every study with the thesis defaults (those whose inputs changed), then the book")
@@ -204,14 +263,33 @@ def parser() -> argparse.ArgumentParser:
     return top
 
 
+def _terminate(signum, frame):
+    raise KeyboardInterrupt
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
+    import signal
+    import threading
+    if threading.current_thread() is threading.main_thread():
+        previous = signal.signal(signal.SIGTERM, _terminate)       # a SIGTERM stops as a Ctrl-C does
     try:
+        if args.command in ("studies", "sweep", "book", "all") and not runner.STUDIES.is_dir():
+            import os
+            where = f"XR3_ROOT={os.environ['XR3_ROOT']!r}" if os.environ.get("XR3_ROOT") else f"{str(runner.ROOT)!r}"
+            raise runner.ParameterError(f"{where} holds no studies/ folder: valid is a checkout of this project")
         return args.func(args)
-    except ValueError as err:
+    except runner.Interrupted as err:
+        return _fail(str(err), 130)
+    except KeyboardInterrupt:
+        return _fail(f"xr3 {args.command} interrupted", 130)
+    except ValueError as err:                     # ParameterError included: bad input
         return _fail(str(err), 2)
     except (TrimError, runner.StudyError) as err:
         return _fail(str(err), 1)
+    finally:
+        if threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -34,6 +34,20 @@ from xr3model.pipeline import runner
 from xr3model.study.workers import pool as local_workers
 
 
+#: Most points a sweep may have: a bigger grid is refused before any value is made (``1:2:100000000`` grew to 4 GB
+#: of Python floats, with no output, before).
+MAX_POINTS = 10_000
+
+
+def cores() -> int:
+    """Cores this process may run on."""
+    import os
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
 def _is_int(text: str) -> bool:
     return text.strip().lstrip("+-").isdigit()
 
@@ -53,6 +67,8 @@ def parse_values(name: str, text) -> list:
             raise ValueError(f"{name}={text!r}: a range is start:stop:count, e.g. 6000:7000:5") from None
         if len(parts) != 3 or n < 1:
             raise ValueError(f"{name}={text!r}: a range is start:stop:count with count >= 1")
+        if n > MAX_POINTS:
+            raise ValueError(f"{name}={text!r}: {n} values is more than a sweep may have ({MAX_POINTS} points)")
         values = [float(v) for v in np.linspace(start, stop, n)]
         if _is_int(parts[0]) and _is_int(parts[1]) and all(v.is_integer() for v in values):
             return [int(v) for v in values]
@@ -75,10 +91,7 @@ def _run_point(name: str, params: dict, point_file: str) -> str:
     without drawing its figures, which a sweep does not keep) and write its dataset atomically, with
     the digest of its inputs as the notebook records it."""
     values = {k: v for k, v in params.items() if k != "results_dir"}
-    try:
-        ds = registry.run(name, values)
-    except ValueError as err:
-        raise runner.StudyError(f"study {name!r}: {err}") from None
+    ds = registry.run(name, values)
     ds.attrs["inputs_sha256"] = registry.inputs_digest(name, values)
     return str(io.write_netcdf(ds, Path(point_file)))
 
@@ -87,12 +100,23 @@ def plan(study: str, settings: dict) -> tuple[list[str], list[dict], dict]:
     """(swept names, every grid point as a dict, fixed parameters); names are checked against the
     study's parameters cell before anything runs."""
     known = _defaults(study)
+    if study in registry.GATHERING:
+        raise runner.ParameterError(f"study {study!r} gathers the other studies' datasets and has nothing to sweep: "
+                                    f"valid are {', '.join(s for s in runner.available() if s not in registry.GATHERING)}")
     unknown = sorted(set(settings) - set(known))
     if unknown:
-        raise runner.StudyError(f"study {study!r} has no parameter {unknown[0]!r}: valid are {', '.join(known)}")
+        raise runner.ParameterError(f"study {study!r} has no parameter {unknown[0]!r}: valid are "
+                                    f"{', '.join(k for k in known if k != 'results_dir')}")
+    if "results_dir" in settings:
+        raise runner.ParameterError(f"results_dir={settings['results_dir']!r} cannot be swept or set in a sweep: "
+                                    "its points and combined file go to --out")
     values = {k: _check(k, settings[k], parse_values(k, settings[k]), known[k]) for k in settings}
     swept = [k for k, v in values.items() if len(v) > 1]
     fixed = {k: v[0] for k, v in values.items() if len(v) == 1}
+    size = int(np.prod([len(values[k]) for k in swept], dtype=object)) if swept else 1
+    if size > MAX_POINTS:
+        raise runner.ParameterError(f"sweep {study}: {' x '.join(str(len(values[k])) for k in swept)} = {size} points is "
+                                    f"more than a sweep may have ({MAX_POINTS}); sweep fewer values")
     points = [dict(zip(swept, combo)) for combo in itertools.product(*(values[k] for k in swept))]
     return swept, points, fixed
 
@@ -140,43 +164,94 @@ def sweep(study: str, settings: dict, *, out_dir: Path | None = None, workers: i
 
     A point is reused only when its file's digest (:func:`xr3model.study.digest.study_digest` of the point's
     effective parameters, fixed ones and defaults included, the notebook, the package source the study
-    imports and the environment lock: the ``inputs_sha256`` the study records) is the one of this run.
+    imports and the environment lock: the ``inputs_sha256`` the study records) is the one of this run, both in
+    its name and inside it (a file that cannot be read is computed anew).
+
+    Every name and value is checked, and the output folder tried, before anything is written.  A Ctrl-C
+    (:class:`~xr3model.pipeline.runner.Interrupted`) or a failed point (:class:`~xr3model.pipeline.runner.StudyError`)
+    stops the sweep at once, the workers with it, in one line that says how many points are done: those are kept,
+    and the same command resumes from them.
     """
     if isinstance(workers, bool) or int(workers) != workers or workers < 1:
         raise ValueError(f"workers={workers!r} must be a whole number >= 1 (1: one point after another)")
     swept, points, fixed = plan(study, settings)
     if not swept:
-        raise runner.StudyError("a sweep needs at least one parameter with several values (a,b,c or start:stop:n)")
+        raise runner.ParameterError(f"sweep {study}: a sweep needs at least one parameter with several values "
+                                    "(a,b,c or start:stop:n)")
     command = command_line(study, settings, out_dir)
-    out_dir = Path(out_dir or runner.RESULTS / "sweeps")
+    # absolute before anything is sent anywhere: a dask worker runs in a folder of its own, where a relative
+    # --out would put the points
+    out_dir = Path(out_dir or runner.RESULTS / "sweeps").resolve()
     point_dir = out_dir / study
-    point_dir.mkdir(parents=True, exist_ok=True)
     source = digest.source_digest(study)
     # every value checked and every default filled in (study.effective_parameters) before anything runs,
     # so that a point given a default explicitly is the same point as one that leaves it out
-    files = [point_dir / point_name(pt, digest.study_digest(study, _effective(study, {**fixed, **pt}), source=source))
-             for pt in points]
-    todo = [(pt, f) for pt, f in zip(points, files) if not f.exists()]
+    digests = [digest.study_digest(study, _effective(study, {**fixed, **pt}), source=source) for pt in points]
+    files = [point_dir / point_name(pt, d) for pt, d in zip(points, digests)]
+    todo = [(pt, f) for pt, f, d in zip(points, files, digests) if not _reusable(f, d)]
     args = [(study, {**fixed, **pt}, str(f)) for pt, f in todo]
     client = _connect(scheduler, connect_timeout) if scheduler and args else None      # before the bar: one line
+    try:
+        runner.writable(point_dir, "--out")                 # one line; the first thing written
+    except runner.ParameterError:
+        if client is not None:
+            client.close()
+        raise
+    io.remove_stale_partials(point_dir)
+    if client is None and workers > cores():
+        import sys
+        print(f"sweep {study}: --workers {workers} capped at {cores()}, the cores of this machine", file=sys.stderr)
+        workers = cores()
     bar = _bar(len(points), len(points) - len(todo), study, progress)
-    if client is not None:
-        from distributed import as_completed as dask_completed
-        with client:
-            for fut in dask_completed([client.submit(_run_point, *a, pure=False) for a in args]):
-                fut.result()
+    done = len(points) - len(todo)
+    current = None                                  # the point whose result is being taken
+    try:
+        if client is not None:
+            from distributed import as_completed as dask_completed
+            with client:
+                running = {client.submit(_run_point, *a, pure=False): a[1] for a in args}
+                try:
+                    for fut in dask_completed(list(running)):
+                        current = running[fut]
+                        fut.result()
+                        done += 1
+                        bar.update(1)
+                except BaseException:
+                    client.cancel(list(running))
+                    raise
+        elif workers > 1 and len(args) > 1:
+            with local_workers(min(workers, len(args))) as pool:               # left on an exception: the workers stop at once
+                running = {pool.submit(_run_point, *a): a[1] for a in args}
+                for fut in as_completed(running):
+                    current = running[fut]
+                    fut.result()
+                    done += 1
+                    bar.update(1)
+        else:
+            for a in args:
+                current = a[1]
+                _run_point(*a)
+                done += 1
                 bar.update(1)
-    elif workers > 1 and len(args) > 1:
-        with local_workers(workers) as pool:
-            for fut in as_completed([pool.submit(_run_point, *a) for a in args]):
-                fut.result()
-                bar.update(1)
-    else:
-        for a in args:
-            _run_point(*a)
-            bar.update(1)
+    except KeyboardInterrupt:
+        bar.close()
+        done = sum(f.exists() for f in files)           # workers stopped: what is on disk is what is done
+        raise runner.Interrupted(f"sweep {study} interrupted: {done} of {len(points)} points done, kept in "
+                                 f"{point_dir}; the same command resumes from them") from None
+    except Exception as err:
+        bar.close()
+        where = f"the point {_key({k: current[k] for k in swept})}" if current else "a point"
+        why = (str(err).strip().splitlines() or [""])[0]
+        done = sum(f.exists() for f in files)
+        raise runner.StudyError(f"sweep {study}: {where} failed: {type(err).__name__}: {why}; {done} of {len(points)} "
+                                f"points done, kept in {point_dir}") from None
     bar.close()
     return combine(study, swept, points, files, out_dir / f"{study}.nc", command=command)
+
+
+def _reusable(path: Path, digest_hex: str) -> bool:
+    """Whether a point's file holds that point: it exists and records the full digest it is named by."""
+    return path.exists() and io.stored_digest(path) == digest_hex
 
 
 def _effective(study: str, params: dict) -> dict:

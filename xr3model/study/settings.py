@@ -66,6 +66,9 @@ def check(name: str, value: Any, meta: dict):
         return _number(name, value, meta)
     if isinstance(value, numbers.Real) and not isinstance(value, bool):
         value = [value]                                  # one value stands for a list of one
+    if isinstance(value, (set, frozenset, dict)):
+        raise ValueError(f"{name}={value!r}: a {type(value).__name__} has no order; give a list, e.g. "
+                         f"[{meta['lo'] or 0:g}]")
     if isinstance(value, str) or not hasattr(value, "__iter__"):
         raise ValueError(f"{name}={value!r} must be a list of {'integers' if meta['integer'] else 'real numbers'} "
                          f"in {_span(meta)}, e.g. [{meta['lo'] or 0:g}]")
