@@ -26,8 +26,12 @@ sphinx:
   local_extensions:
     offline_mathjax: _ext       # equations typeset to SVG at build time: no MathJax in the pages
     light_pages: _ext           # inline icons, no Thebe, no source maps, each notebook once
+    verdict_first: _ext         # each chapter's verdict box moved under its title
+    figure_thumbs: _ext         # a small picture of each figure in the figure index
+    prose_search: _ext          # the search indexes the prose, not the code cells and their outputs
   config:
     html_show_copyright: false
+    html_use_index: false       # no general index page: the book has no index entries, it would be empty
     html_copy_source: false     # the executed notebooks are offered once, as each chapter's download
     numfig: true
     numfig_secnum_depth: 1      # Figure 3.2: the second figure of chapter 3

@@ -35,6 +35,7 @@ parts:
       - file: chapters/claims
       - file: chapters/figure_index
       - file: reading_the_source
+      - file: ocr_repairs
   - caption: Developing
     chapters:
       - file: developing

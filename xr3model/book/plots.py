@@ -1,8 +1,9 @@
 """Figures the chapters share, drawn from a dataset (never from the model directly), at the width of the
 book's text column, with the thesis's quoted values marked on our curves.
 
-The book shows a figure at 100 px per inch of its Matplotlib size (``report.figure``), so a figure
-:data:`COLUMN` inches wide fills the 680 px text column and its 8–9 pt text stays 11–12 px on the page.
+The book shows a figure at 100 px per inch of its Matplotlib size (``report.figure``). Figures are drawn for a
+phone first (``report.readable``): :data:`COLUMN` inches wide, panels stacked, no text under 9 pt, so that
+their smallest text is ≥ 11 px at 1280 px and ≥ 9 px in a phone's column.
 """
 
 from __future__ import annotations
@@ -16,9 +17,9 @@ from xr3model.frequency.response import phase_deg
 from xr3model.series import db
 
 #: Width of the book's text column, in inches at the book's 100 px per inch.
-COLUMN = 6.8
-STYLE = {"font.size": 8.5, "axes.titlesize": 8.5, "axes.labelsize": 8.5, "xtick.labelsize": 7.5,
-         "ytick.labelsize": 7.5, "legend.fontsize": 7.0, "legend.framealpha": 0.85, "lines.linewidth": 1.2,
+COLUMN = 4.6
+STYLE = {"font.size": 9.5, "axes.titlesize": 9.5, "axes.labelsize": 9.5, "xtick.labelsize": 9.0,
+         "ytick.labelsize": 9.0, "legend.fontsize": 9.0, "legend.framealpha": 0.85, "lines.linewidth": 1.2,
          "axes.grid": True, "grid.alpha": 0.3, "figure.dpi": 100, "figure.figsize": (COLUMN, 3.2),
          "figure.constrained_layout.use": True, "savefig.dpi": 150, "axes.titlelocation": "left"}
 
@@ -93,7 +94,7 @@ def mark_quoted(ax, x, y, quoted, *, variable=None, at=None, coord="omega_e", le
         kind = "peak" if q.kind == "peak" else "node" if q.kind == "node" else "null"
         name = {"peak": "thesis's quoted peak", "null": "thesis's quoted null / minimum",
                 "node": "thesis's quoted node"}[kind]
-        ax.plot([v], [yv], _SYMBOL[q.kind], ms=6.5, mfc="gold", mec="black", mew=0.9, zorder=5,
+        ax.plot([v], [yv], _SYMBOL[q.kind], color="black", ms=6.5, mfc="gold", mec="black", mew=0.9, zorder=5,
                 label=name if legend and kind not in done else None)
         done.add(kind)
         up = kind != "null"
@@ -169,10 +170,10 @@ def against(ds: xr.Dataset, coord: str, var: str = "heave", *, title: str = "", 
     speed, with vertical ``marks`` and the thesis's ``quoted`` values on the curve of their speed."""
     s = ds.sel(**sel)
     fig, ax = plt.subplots(figsize=(COLUMN, height))
-    for speed in np.atleast_1d(s.speed_kts.values):
+    for i, speed in enumerate(np.atleast_1d(s.speed_kts.values)):
         line = s[var].sel(speed_kts=speed) if "speed_kts" in s[var].dims else s[var]
         x, y = line[coord].values, db(line).values
-        ax.plot(x, y, label=f"{speed:g} kts")
+        ax.plot(x, y, color=f"C{i}", label=f"{speed:g} kts")     # one colour per speed, whatever is marked
         if quoted:
             mark_quoted(ax, x, y, quoted, variable=var, at=float(speed), coord=coord,
                         legend=speed == np.atleast_1d(s.speed_kts.values)[0])
@@ -209,9 +210,12 @@ def robust_limits(ax, *series, quantile: float = 0.98, pad: float = 1.25, symmet
 # --- the chapters' own figures (the notebooks hold the captions) ---------------------------------------------
 def splane(ds: xr.Dataset, xcp_ft: float, cla: float):
     """Root locus over speed (listing 3's sweep): every tracked eigenvalue branch in the upper half-plane,
-    coloured by speed, one panel per fin area; real axis linear within ±1/s."""
-    fig, axes = plt.subplots(1, ds.sizes["fin_area_ft2"], figsize=(COLUMN, 3.0), sharey=True, squeeze=False)
-    for ax, fin in zip(axes[0], ds.fin_area_ft2.values):
+    coloured by speed, one panel per fin area (real axis linear within ±1/s); and under them the real part of the
+    pitch pair against speed on a linear axis near zero, where a reader sees it cross into the right half-plane."""
+    n = ds.sizes["fin_area_ft2"]
+    fig, axes = plt.subplots(n + 1, 1, figsize=(COLUMN, 2.3 * (n + 1)), squeeze=False)
+    axes = axes[:, 0]
+    for ax, fin in zip(axes[:n], ds.fin_area_ft2.values):
         s = ds.sel(fin_area_ft2=fin, xcp_ft=xcp_ft, cla=cla)
         for b in s.branch.values:
             re_, im = s.branch_real.sel(branch=b), s.branch_imag.sel(branch=b)
@@ -220,9 +224,31 @@ def splane(ds: xr.Dataset, xcp_ft: float, cla: float):
         ax.axvline(0, color="grey", lw=0.8)
         ax.set_xscale("symlog", linthresh=1.0)
         ax.set_xlabel("Re λ [1/s]")
+        ax.set_ylabel("Im λ [rad/s]")
         ax.set_title(f"fin area {fin:g} ft²")
-    axes[0, 0].set_ylabel("Im λ [rad/s]")
-    fig.colorbar(sc, ax=axes[0], label="speed [kt]")
+    fig.colorbar(sc, ax=list(axes[:n]), label="speed [kt]")
+    zoom = axes[n]
+    top = 0.0
+    for fin, style in zip(ds.fin_area_ft2.values, ["-", "--", ":", "-."]):
+        s = ds.sel(fin_area_ft2=fin, xcp_ft=xcp_ft, cla=cla)
+        re_ = s.mode_eigenvalue_real.sel(mode="pitch")
+        zoom.plot(s.speed_kts, re_, style, color="C3" if fin == 0 else "C0", label=f"fin {fin:g} ft²")
+        if fin == 0:                                   # the axis is the unfinned pair's: the fin's leaves it
+            top = float(np.nanmax(np.abs(re_.where(s.speed_kts >= 3))))
+        r, v_ = np.asarray(re_, dtype=float), np.asarray(s.speed_kts, dtype=float)
+        cross = np.flatnonzero((r[:-1] <= 0) & (r[1:] > 0))
+        if fin == 0 and cross.size:
+            i = cross[0]
+            v = float(v_[i] - r[i] * (v_[i + 1] - v_[i]) / (r[i + 1] - r[i]))     # where Re λ = 0, interpolated
+            zoom.axvline(v, color="C3", lw=0.8, ls=":")
+            zoom.annotate(f"unstable above {v:.1f} kt", (v, 0), xytext=(4, 6), textcoords="offset points", color="C3")
+    zoom.axhline(0, color="black", lw=0.8)
+    zoom.axhspan(0, 2 * top or 1, color="C3", alpha=0.07)
+    zoom.set_ylim(-1.2 * (top or 1), 1.2 * (top or 1))
+    zoom.set_xlabel("speed [kt]")
+    zoom.set_ylabel("pitch Re λ [1/s]")
+    zoom.set_title("the pitch pair's real part (shaded: unstable)")
+    zoom.legend(loc="lower left")
     return fig
 
 

@@ -5,12 +5,18 @@ The notebooks call these, never format by hand:
 * :func:`claims` — one chapter's thesis numbers against ours (``claims.table`` → HTML): the verdict as a
   coloured badge first, the thesis's value and ours side by side, the tolerance; the full quote, the source
   and the reason one click away; every row with an anchor (``#claim-<key>``) the claims page links to.
+* :func:`verdict` — a chapter's verdict box (its independent features reproduced / differing / not
+  reproducible, every differing one named and linked to its row, the largest with their numbers), which
+  ``book/_ext/verdict_first`` moves under the chapter's title; :func:`claims` shows it, and :func:`summary`
+  writes the chapter's summary from the same table. :func:`chapter_claims` is the one place they read it.
 * :func:`dashboard` — the claims page: counts per status and per chapter, a filter by status, every claim
   linked to its chapter.
 * :func:`table` — any DataFrame for people: plain-language headers with units, four significant digits,
   "—" where there is no value, complex numbers as a ± bj.
-* :func:`figure` — a Matplotlib figure at the width of the book's text column, shown once, with its
-  caption and label; the build step (``runner._stamp``) makes it a numbered figure of the book.
+* :func:`figure` — a Matplotlib figure laid out for a phone first (:func:`readable`: panels stacked,
+  :data:`WIDTH` inches wide, no text under :data:`MIN_TEXT_PT`), shown once, with its caption and label and,
+  in the PNG, its smallest text size and any text cut or overlapping (the book test reads them); the build step
+  (``runner._stamp``) makes it a numbered figure of the book.
 * :func:`glue` — a number for the prose (``{glue:text}`key:.1f``), so it is the same wherever it appears.
 
 Everything is plain HTML with classes styled by ``book/_static/xr3.css``; in Jupyter it stays readable
@@ -30,7 +36,7 @@ from numbers import Integral, Number
 import numpy as np
 import pandas as pd
 
-__all__ = ["claims", "dashboard", "table", "figure", "glue", "fmt", "unit", "header", "figure_index",
+__all__ = ["claims", "verdict", "summary", "dashboard", "table", "figure", "glue", "fmt", "unit", "header", "figure_index",
            "STATUSES", "chapter_titles"]
 
 #: Status → (colour class, what it means), in the order the dashboard lists them; others are appended.
@@ -47,9 +53,13 @@ STATUSES = {
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
+#: Below this a value prints as "< 1e-9" (a round-off residual, not 10⁻²⁹⁹).
+TINY = 1e-9
+
+
 def fmt(x, digits: int = 4, integer: bool = False) -> str:
     """A number for a reader: ``digits`` significant digits, no exponent between 0.001 and 10⁶ (a ×10ⁿ
-    beyond), "—" for a missing value, complex as a ± bj, booleans as yes/no."""
+    beyond, "< 1e-9" below :data:`TINY`), "—" for a missing value, complex as a ± bj, booleans as yes/no."""
     if x is None:
         return "—"
     if isinstance(x, (bool, np.bool_)):
@@ -73,6 +83,8 @@ def fmt(x, digits: int = 4, integer: bool = False) -> str:
     if integer or x == 0:
         return f"{x:.0f}".replace("-", "−")
     a = abs(x)
+    if a < TINY:                                 # a residual at round-off: its exponent says nothing
+        return f"< 1e{round(math.log10(TINY))}"
     if 1e-3 <= a < 1e6:
         decimals = max(digits - 1 - math.floor(math.log10(a)), 0)
         return f"{x:.{decimals}f}".replace("-", "−")
@@ -96,7 +108,7 @@ def unit(u: str) -> str:
 
 
 # --- column names -----------------------------------------------------------------------------------------
-_SUFFIX = [("_lbf_ft2", "lbf/ft²"), ("_ft_lbf", "ft lbf"), ("_ft_s2", "ft/s²"), ("_rad_s", "rad/s"),
+_SUFFIX = [("_per_s", "1/s"), ("_mode_real_s", "1/s"), ("_lbf_ft2", "lbf/ft²"), ("_ft_lbf", "ft lbf"), ("_ft_s2", "ft/s²"), ("_rad_s", "rad/s"),
            ("_deg_s", "°/s"), ("_slug_ft2", "slug ft²"), ("_ft2", "ft²"), ("_deg", "°"), ("_pct", "%"),
            ("_kts", "kt"), ("_lbf", "lbf"), ("_in", "in"), ("_ft", "ft"), ("_s", "s"), ("_db", "dB")]
 _WORDS = {"omega_e": "ω_e", "omega_i": "ω_i", "omega_n": "ω_n", "omega_p": "pitch frequency", "omega": "ω",
@@ -118,7 +130,7 @@ def header(name) -> str:
     u = ""
     for suffix, pretty in _SUFFIX:
         if name.endswith(suffix) and len(name) > len(suffix):
-            name, u = name[: -len(suffix)], pretty
+            name, u = name[: -len(suffix)] + ("_mode_real" if suffix == "_mode_real_s" else ""), pretty
             break
     for word, pretty in sorted(_WORDS.items(), key=lambda kv: -len(kv[0])):
         name = re.sub(rf"(?<![A-Za-z]){word}(?![A-Za-z])", pretty.replace("_", "\0"), name)
@@ -188,8 +200,9 @@ def table(df, *, digits: int = 4, columns: dict | None = None, index: bool = Tru
     anchor = f' id="{html.escape(name)}"' if name else ""
     body = (f'<table class="xr3-table {classes}"{anchor}>' + (f"<caption>{html.escape(caption)}</caption>" if caption else "")
             + f"<thead><tr>{head}</tr></thead><tbody>{''.join(rows)}</tbody></table>")
+    body = f'<div class="xr3-scroll">{body}</div>'          # a wide table scrolls in its box, not the page
     if collapse:
-        body = f'<details class="xr3-data"><summary>{html.escape(collapse)}</summary><div class="xr3-scroll">{body}</div></details>'
+        body = f'<details class="xr3-data"><summary>{html.escape(collapse)}</summary>{body}</details>'
     return _HTML(body)
 
 
@@ -289,7 +302,7 @@ def _trim(text: str) -> str:
 
 
 def _rows(frame: pd.DataFrame, link: str | None = None) -> str:
-    extras = [c for c in frame.columns if c not in _KNOWN and c != "kind"]
+    extras = [c for c in frame.columns if c not in _KNOWN and c not in ("kind", "feature_kind", "feature_status")]
     rows = []
     for key, r in frame.iterrows():
         u = unit(r.unit)
@@ -306,14 +319,14 @@ def _rows(frame: pd.DataFrame, link: str | None = None) -> str:
             band, band_note = _band(r.tolerance) if str(r.tolerance).strip() else ("—", "")
         diff = ""
         if not words and isinstance(r.difference, Number) and np.isfinite(r.difference):
-            rel = f" ({100 * r.difference / r.thesis:+.1f} %)".replace("-", "−") \
-                if isinstance(r.thesis, Number) and r.thesis and np.isfinite(r.thesis) else ""
+            rel = _relative(r)
             diff = f'<span class="xr3-diff">Δ {("+" if r.difference >= 0 else "")}{fmt(r.difference, 3)}{rel}</span>'
         label = html.escape(str(r.label) if str(r.label).strip() else _label(key))
         if link:
             label = f'<a href="{html.escape(link.format(study=r.study, anchor=claim_anchor(key)))}">{label}</a>'
         kind = str(r.get("kind", "") or "")
-        kind_badge = f' <span class="xr3-kind xr3-{_slug(kind)}">{html.escape(kind)}</span>' \
+        gloss = _KIND_GLOSS.get(kind, "the model was not fitted to it" if kind == HEADLINE_KIND else "")
+        kind_badge = f' <span class="xr3-kind xr3-{_slug(kind)}" title="{html.escape(gloss)}">{html.escape(kind)}</span>' \
             if kind.strip() and kind != "nan" else ""
         measure = (f"<p><b>Our measure:</b> {fmt(r.ours)}</p>" if words and isinstance(r.ours, Number)
                    and np.isfinite(r.ours) else "")
@@ -323,7 +336,9 @@ def _rows(frame: pd.DataFrame, link: str | None = None) -> str:
             + measure + (f'<p><b>Why:</b> {html.escape(str(r.why))}</p>' if str(r.why).strip() else "") \
             + _extra(r, extras) + f'<p class="xr3-key">claim <code>{html.escape(str(key))}</code></p>'
         rows.append(
-            f'<tr id="{claim_anchor(key)}" class="xr3-claim" data-status="{_slug(status)}">'
+            f'<tr id="{claim_anchor(key)}" class="xr3-claim" data-status="{_slug(status)}" data-kind="{_slug(kind)}" '
+            f'data-feature="{html.escape(_slug(r.get("feature", key)))}" data-feature-kind="{_slug(r.get("feature_kind", kind))}" '
+            f'data-feature-status="{_slug(r.get("feature_status", status))}">'
             f'<td class="xr3-verdict">{_badge(status)}{kind_badge}</td>'
             f'<td class="xr3-what"><details><summary><span class="xr3-label">{label}</span> '
             f'<span class="xr3-source">{html.escape(str(r.source))}</span></summary>{more}</details></td>'
@@ -331,6 +346,146 @@ def _rows(frame: pd.DataFrame, link: str | None = None) -> str:
             f'<td class="xr3-num" data-label="ours">{ours}{diff}</td>'
             f'<td class="xr3-num" data-label="tolerance">{html.escape(band)}</td></tr>')
     return "".join(rows)
+
+
+def _order_of_magnitude(r) -> bool:
+    return "order of magnitude" in str(r.tolerance)
+
+
+def _relative(r) -> str:
+    """The difference relative to the thesis's value: a percentage, or a factor on an order-of-magnitude claim
+    (where "+525 %" would read as a failure of a claim that holds)."""
+    if not (isinstance(r.thesis, Number) and r.thesis and np.isfinite(r.thesis) and isinstance(r.ours, Number)):
+        return ""
+    if _order_of_magnitude(r):
+        return f" (× {fmt(r.ours / r.thesis, 2)})" if r.ours / r.thesis > 0 else ""
+    return f" ({100 * r.difference / r.thesis:+.1f} %)".replace("-", "−")
+
+
+def _outside(r) -> float:
+    """How far ours lies outside the tolerance band, in band widths (to rank the differences); 0 when the
+    band is not numeric."""
+    m = re.match(r"^\[\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*\]", str(r.tolerance).strip())
+    if not m or not (isinstance(r.ours, Number) and np.isfinite(r.ours)):
+        return 0.0
+    lo, hi = float(m.group(1)), float(m.group(2))
+    if _order_of_magnitude(r) and lo > 0 and hi > 0 and r.ours > 0:
+        lo, hi, ours = math.log10(lo), math.log10(hi), math.log10(r.ours)
+    else:
+        ours = float(r.ours)
+    width = max(hi - lo, 1e-12)
+    return max(lo - ours, ours - hi, 0.0) / width
+
+
+# --- the verdict box -------------------------------------------------------------------------------------------
+#: The kind of claim the headline counts: a feature the model was not fitted to.
+HEADLINE_KIND = "independent"
+#: How many of the largest independent differences the verdict box gives with their numbers.
+LARGEST = 3
+
+
+def chapter_claims(ds, study: str) -> pd.DataFrame:
+    """The one place the book reads a chapter's claims from (the verdict box, the summary, the table):
+    ``checks.table(ds, study)``, normalised, with each statement's feature and the feature's kind and status
+    (``feature``, ``feature_kind``, ``feature_status``: :func:`xr3model.thesis.evaluate.feature_table`, the
+    rule the headline counts by; each statement its own feature where the table names none)."""
+    from xr3model.thesis import checks
+    frame = _normalise(checks.table(ds, study).assign(study=study))
+    if "feature" not in frame.columns or not frame["feature"].astype(str).str.strip().astype(bool).all():
+        frame["feature"] = frame.index
+    frame["feature_kind"], frame["feature_status"] = frame.kind.astype(str), frame.status.astype(str)
+    try:
+        from xr3model.thesis.evaluate import feature_table
+    except ImportError:                               # a checkout that counts sentences
+        return frame
+    if len(frame):
+        ft = feature_table(frame)
+        frame["feature_kind"] = frame.feature.map(ft.kind).astype(str)
+        frame["feature_status"] = frame.feature.map(ft.status).astype(str)
+    return frame
+
+
+def verdict_counts(frame: pd.DataFrame) -> dict:
+    """The chapter's independent features counted by status (as the headline counts them), the differing ones
+    (each by its first differing statement, largest difference first) and the other kinds' features."""
+    if "feature" not in frame.columns:
+        frame = frame.assign(feature=frame.index, feature_kind=frame.kind.astype(str), feature_status=frame.status)
+    features = frame.groupby("feature", sort=False).first()
+    independent = features[features.feature_kind == HEADLINE_KIND]
+    names = set(independent[independent.feature_status == "differs"].index)
+    rows = frame[frame.feature.isin(names) & (frame.status == "differs")]
+    first = rows[~rows.feature.duplicated()]
+    order = sorted(first.index, key=lambda k: -_outside(first.loc[k]))
+    others = features[features.feature_kind != HEADLINE_KIND]
+    return {"counts": dict(_ordered(independent.feature_status.value_counts())), "differs": first.loc[order],
+            "others": dict(others.feature_kind.value_counts()) if len(others) else {}, "total": len(frame)}
+
+
+def _feature(key, r, numbers: bool) -> str:
+    label = html.escape(str(r.label) if str(r.label).strip() else _label(key))
+    link = f'<a href="#{claim_anchor(key)}" data-feature="{html.escape(_slug(r.get("feature", key)))}">{label}</a>'
+    if not numbers:
+        return link
+    if _statement(r):
+        return f"{link} (the thesis's statement does not hold here)"
+    u = unit(r.unit)
+    return (f'{link}: thesis <span class="xr3-n">{_trim(fmt(r.thesis))}{(" " + u) if u and u != "°" else u}</span>, '
+            f'ours <span class="xr3-n">{fmt(r.ours)}{html.escape(_relative(r))}</span>')
+
+
+#: What each kind of claim is, in a few words, where a reader meets it (the intro defines them in full).
+_KIND_GLOSS = {"calibrated": "a reading of the source was fitted to them", "consistency": "the thesis's own arithmetic",
+               "other model": "another program's or study's results — Loads and Motions, Aerojet, ref. [9] — set beside ours"}
+
+
+def verdict(ds, study: str, frame: pd.DataFrame | None = None):
+    """The chapter's verdict, for the top of its page (``book/_ext/verdict_first`` moves it under the title):
+    the chapter's independent claims reproduced / differing / not reproducible, every independent one that
+    differs named and linked to its row, the largest with their numbers; the other kinds in one line."""
+    frame = chapter_claims(ds, study) if frame is None else frame
+    if frame.empty:
+        return _HTML(f'<div class="xr3-verdict-box xr3-verdict-none" id="verdict-{_slug(study)}"><p><b>Verdict:</b> '
+                     "the thesis quotes no number for this chapter, so nothing here is held to it: the chapter "
+                     "shows what the model does where the thesis only plots.</p></div>")
+    v = verdict_counts(frame)
+    n = sum(v["counts"].values())
+    counts = " · ".join(f"{_badge(s)} <b>{k}</b>" for s, k in v["counts"].items()) or "none"
+    lines = [f'<p class="xr3-verdict-line"><b>Verdict</b> on the {n} independent feature{"s" if n != 1 else ""} '
+             f"(what the thesis finds, however many sentences say it, that the model was not fitted to): {counts}</p>"]
+    differs = v["differs"]
+    if len(differs):
+        top = [_feature(k, differs.loc[k], True) for k in differs.index[:LARGEST]]
+        rest = [_feature(k, differs.loc[k], False) for k in differs.index[LARGEST:]]
+        lines.append('<p class="xr3-verdict-differs"><b>Differ</b>' + (", largest first" if len(differs) > 1 else "")
+                     + ": " + "; ".join(top) + (("; also " + ", ".join(rest)) if rest else "") + ".</p>")
+    elif n:
+        lines.append('<p class="xr3-verdict-differs">No independent feature of this chapter differs.</p>')
+    if v["others"]:
+        lines.append('<p class="xr3-verdict-more">Features of the other kinds: ' + ", ".join(
+            f"{k} {html.escape(kind)}" + (f" ({_KIND_GLOSS[kind]})" if kind in _KIND_GLOSS else "")
+            for kind, k in v["others"].items())
+            + f' (<a href="#claims-{_slug(study)}">all {v["total"]} statements in the table</a>).</p>')
+    return _HTML(f'<div class="xr3-verdict-box" id="verdict-{_slug(study)}">{"".join(lines)}</div>')
+
+
+def summary(ds, study: str, frame: pd.DataFrame | None = None):
+    """The chapter's summary of its verdict, generated from the same table (never contradicting it): how many
+    independent claims hold, and every one that differs, with the thesis's number, ours and the reason."""
+    frame = chapter_claims(ds, study) if frame is None else frame
+    if frame.empty:
+        return _HTML('<div class="xr3-summary"><p>The thesis quotes no number for this chapter.</p></div>')
+    v = verdict_counts(frame)
+    n = sum(v["counts"].values())
+    held = " · ".join(f"{k} {html.escape(s)}" for s, k in v["counts"].items()) or "none"
+    items = []
+    for key in v["differs"].index:
+        r = v["differs"].loc[key]
+        why = f' — {html.escape(str(r.why))}' if str(r.why).strip() else ""
+        items.append(f"<li>{_feature(key, r, True)}{why}</li>")
+    body = (f'<p><b>From the table:</b> of the {n} independent features, {held}.'
+            + (" Each that differs:</p><ul>" + "".join(items) + "</ul>" if items else
+               " None of them differs.</p>"))
+    return _HTML(f'<div class="xr3-summary">{body}</div>')
 
 
 _CLAIMS_HEAD = ('<colgroup><col class="xr3-c-verdict"><col class="xr3-c-what"><col class="xr3-c-thesis"><col class="xr3-c-ours">'
@@ -341,13 +496,14 @@ _CLAIMS_HEAD = ('<colgroup><col class="xr3-c-verdict"><col class="xr3-c-what"><c
 
 def claims(ds, study: str):
     """The chapter's claims (``checks.table(ds, study)``) as a table that fits the text column."""
-    from xr3model.thesis import checks
-    frame = _normalise(checks.table(ds, study).assign(study=study))
+    frame = chapter_claims(ds, study)
+    box = verdict(ds, study, frame).text            # shown under the chapter's title (book/_ext/verdict_first)
     if frame.empty:
-        return _HTML('<p class="xr3-none">The thesis quotes no number for this chapter.</p>')
+        return _HTML(box + '<p class="xr3-none">The thesis quotes no number for this chapter.</p>')
     counts = frame.status.value_counts()
     summary = " · ".join(f"{_badge(s)} {n}" for s, n in _ordered(counts))
-    return _HTML(f'<div class="xr3-claims" id="claims-{_slug(study)}"><p class="xr3-counts">{summary}</p>'
+    return _HTML(box + f'<div class="xr3-claims" id="claims-{_slug(study)}"><p class="xr3-counts">{summary} '
+                 f'<span class="xr3-hint">(every kind)</span></p>'
                  f'<table class="xr3-claims-table">{_CLAIMS_HEAD}<tbody>{_rows(frame)}</tbody></table></div>')
 
 
@@ -389,13 +545,16 @@ def dashboard(ds):
     statuses = [s for s, _ in _ordered(frame.status.value_counts())]
     held = frame.status.isin(["reproduced", "differs"])
     top = " · ".join(f"{_badge(s)} <b>{n}</b>" for s, n in _ordered(frame.status.value_counts()))
-    lines = [f'<p class="xr3-counts">{top} — {len(frame)} claims; <b>{int((frame.status == "reproduced").sum())} of '
-             f'{int(held.sum())}</b> that this model can be held to are reproduced.</p>']
+    # the headline (independent features) is the page's first sentence, from the claims study; these counts
+    # are of every statement, and say that they are not the headline
+    lines = [f'<p class="xr3-counts">Every statement of every kind — not the headline, which counts independent '
+             f'features only: {top} — {len(frame)} statements; {int((frame.status == "reproduced").sum())} of '
+             f'{int(held.sum())} that this model can be held to are reproduced.</p>']
     if "kind" in frame and frame.kind.astype(str).str.strip().ne("").any():
         kinds = frame[held].groupby(frame.kind.astype(str)).status.apply(lambda s: (int((s == "reproduced").sum()), len(s)))
         order = [k for k in ("independent", "calibrated", "consistency") if k in kinds] + \
             sorted(k for k in kinds.index if k not in ("independent", "calibrated", "consistency"))
-        lines.append('<p class="xr3-counts">Of the claims this model can be held to: ' + " · ".join(
+        lines.append('<p class="xr3-counts">Statements this model can be held to, by kind: ' + " · ".join(
             f'<span class="xr3-kind xr3-{_slug(k)}">{html.escape(k)}</span> {kinds[k][0]} of {kinds[k][1]} reproduced'
             for k in order) + "</p>")
     order = [s for s in ORDER if s in set(frame.study)] + sorted(set(frame.study) - set(ORDER))
@@ -405,8 +564,8 @@ def dashboard(ds):
         f'<tr><th><a href="{study}.html#claims-{_slug(study)}">{html.escape(_short_title(titles.get(study, study)))}</a></th>'
         + "".join(f'<td class="xr3-num">{n or ""}</td>' for n in row) + f'<td class="xr3-num">{sum(row)}</td></tr>'
         for study, row in zip(by.index, by.values.tolist()))
-    lines.append(f'<table class="xr3-table xr3-by-chapter"><thead><tr><th>chapter</th>{head}<th>all</th></tr></thead>'
-                 f"<tbody>{body}</tbody></table>")
+    lines.append(f'<div class="xr3-scroll"><table class="xr3-table xr3-by-chapter"><thead><tr><th>chapter</th>{head}'
+                 f"<th>all</th></tr></thead><tbody>{body}</tbody></table></div>")
     # the filter: radio buttons before the list, CSS shows the rows of the checked status
     radios = '<input type="radio" name="xr3-filter" id="xr3-f-all" checked>' + "".join(
         f'<input type="radio" name="xr3-filter" id="xr3-f-{_slug(s)}">' for s in statuses)
@@ -467,17 +626,152 @@ def figure(fig, caption: str, *, thesis=(), name: str = "", alt: str = ""):
         name, n = f"{base}-{n}", n + 1
     _names.add(name)
     text = (f"Thesis {_figures_text(keys)} — " if keys else "Not in the thesis — ") + caption
+    readable(fig)
     image = _drawn(fig)
+    smallest, problems = smallest_text_pt(fig), text_problems(fig)
     plt.close(fig)
+    from PIL.PngImagePlugin import PngInfo
+    info = PngInfo()
+    info.add_text(SMALLEST_TEXT_KEY, f"{smallest:.2f}")        # the book test reads them: the smallest text,
+    info.add_text(TEXT_PROBLEMS_KEY, "; ".join(problems))       # and text cut or overlapping
     full, small = io.BytesIO(), io.BytesIO()
-    image.save(full, format="png")
-    image.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE).save(small, format="png", optimize=True)
+    image.save(full, format="png", pnginfo=info)
+    image.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE).save(
+        small, format="png", optimize=True, pnginfo=info)
     data = min(full.getvalue(), small.getvalue(), key=len)
     width = round(image.width * 100 / DPI)
     plain = re.sub(r"[`*$]", "", text)
     display({"image/png": base64.b64encode(data).decode("ascii"), "text/plain": f"<Figure: {plain}>"}, raw=True,
             metadata={"image/png": {"width": width},
                       "xr3": {"figure": {"caption": text, "name": name, "alt": alt or plain}}})
+
+
+#: Figures are drawn for a phone first. A figure's text is legible on a screen when it is big in CSS pixels,
+#: and a vector figure scales with the column exactly as a PNG does: a 6.8 in figure with 8 pt text shows that
+#: text at 5 px in a phone's 358 px column whatever its format. So every figure is drawn :data:`WIDTH` inches
+#: wide with no text under :data:`MIN_TEXT_PT`, its panels stacked one above the other: shown at its drawn width
+#: on a desktop (9 pt = 12.5 px) and scaled to a phone's column (≥ 9 px down to a 331 px figure), as a PNG
+#: (lighter than an SVG of a dense curve, and at 150 px per inch sharp on a phone's 2× screen).
+WIDTH = 4.6
+MIN_TEXT_PT = 9.0
+SMALLEST_TEXT_KEY = "xr3-smallest-text-pt"
+TEXT_PROBLEMS_KEY = "xr3-text-problems"
+
+
+def readable(fig, width: float = WIDTH, min_pt: float = MIN_TEXT_PT) -> None:
+    """``fig`` laid out for every screen: its grid of panels stacked into one column (column by column, so
+    that panels sharing an x axis stay together), ``width`` inches wide, and no text under ``min_pt``."""
+    from matplotlib.gridspec import GridSpec
+    from matplotlib.text import Text
+    grid = [ax for ax in fig.axes if ax.get_subplotspec() is not None and ax.get_label() != "<colorbar>"]
+    specs = {}
+    for ax in grid:
+        ss = ax.get_subplotspec()
+        gs = ss.get_gridspec()
+        if isinstance(gs, GridSpec) and type(gs) is GridSpec:
+            specs.setdefault(id(gs), (gs, []))[1].append(ax)
+    w, h = fig.get_size_inches()
+    if len(specs) == 1:
+        gs, axes = next(iter(specs.values()))
+        rows, cols = gs.get_geometry()
+        if cols > 1:
+            cells = {(ax.get_subplotspec().rowspan.start, ax.get_subplotspec().colspan.start): ax for ax in axes}
+            # column by column when a column shares its x axis (its panels belong together), else row by row
+            by_column = any(ax.get_shared_x_axes().joined(ax, cells[(r + 1, c)])
+                            for (r, c), ax in cells.items() if (r + 1, c) in cells)
+            order = sorted({(ax.get_subplotspec().colspan.start, ax.get_subplotspec().rowspan.start) if by_column else
+                            (ax.get_subplotspec().rowspan.start, ax.get_subplotspec().colspan.start) for ax in axes})
+            panel = max(1.9, min(3.6, h / rows * 0.95))
+            new = GridSpec(len(order), 1, figure=fig)
+            for ax in axes:
+                ss = ax.get_subplotspec()
+                at = (ss.colspan.start, ss.rowspan.start) if by_column else (ss.rowspan.start, ss.colspan.start)
+                ax.set_subplotspec(new[order.index(at)])
+                if ax.name != "polar":
+                    ax.yaxis.set_tick_params(labelleft=True)
+            h = panel * len(order) + (h - h / rows * rows)
+    if w > width:
+        fig.set_size_inches(width, h)
+    elif len(specs) == 1:
+        fig.set_size_inches(w, h)
+    for ax in fig.axes:
+        for which in ("x", "y"):
+            axis = getattr(ax, f"{which}axis")
+            for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+                for label in (tick.label1, tick.label2):
+                    if label.get_fontsize() < min_pt:
+                        label.set_fontsize(min_pt)
+        ax.tick_params(labelsize=max(min_pt, matplotlib_rc("xtick.labelsize")))
+    for t in fig.findobj(Text):
+        if t.get_fontsize() < min_pt:
+            t.set_fontsize(min_pt)
+    crowded = [ax for ax in fig.axes if ax.get_legend() is not None and len(ax.get_legend().get_texts()) > 3]
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+    if len(crowded) == 1 and not fig.legends and isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine):            # a long legend covers the curves (and the thesis's marks)
+        ax = crowded[0]                                 # on a narrow figure: it goes under the figure instead
+        old = ax.get_legend()
+        handles, labels = old.legend_handles, [t.get_text() for t in old.get_texts()]
+        old.remove()
+        fig.legend(handles, labels, loc="outside lower center", ncols=2, frameon=False)
+    for legend in list(fig.legends):                  # three columns of 9 pt names are wider than a phone
+        where = getattr(legend, "_outside_loc", None)
+        if getattr(legend, "_ncols", 1) > 2 and where in ("lower", "upper"):
+            handles, labels = legend.legend_handles, [t.get_text() for t in legend.get_texts()]
+            frame = legend.get_frame_on()
+            legend.remove()
+            fig.legend(handles, labels, loc=f"outside {where} center", ncols=2, frameon=frame)
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        if legend is not None and getattr(legend, "_ncols", 1) > 2:
+            handles, labels = legend.legend_handles, [t.get_text() for t in legend.get_texts()]
+            ax.legend(handles, labels, loc=legend._loc, ncols=2)
+
+
+def matplotlib_rc(key: str) -> float:
+    import matplotlib
+    from matplotlib.font_manager import FontProperties
+    v = matplotlib.rcParams[key]
+    return float(v) if isinstance(v, (int, float)) else FontProperties(size=v).get_size_in_points()
+
+
+def text_problems(fig) -> list[str]:
+    """Text of the drawn ``fig`` a reader cannot read: cut by the figure's edge, or tick labels of one axis that
+    overlap each other."""
+    from matplotlib.text import Text
+    renderer = fig.canvas.get_renderer()
+    width, height = fig.bbox.width, fig.bbox.height
+    out, shown = [], {}                        # the tick labels drawn: those of ticks inside the axis's view
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            lo, hi = sorted(axis.get_view_interval())
+            for tick in axis.get_major_ticks() + axis.get_minor_ticks():
+                inside = lo - 1e-9 * (abs(lo) + abs(hi)) <= tick.get_loc() <= hi + 1e-9 * (abs(lo) + abs(hi))
+                for label in (tick.label1, tick.label2):
+                    shown[id(label)] = inside and label.get_visible()
+    for t in fig.findobj(Text):
+        if not (t.get_visible() and t.get_text().strip()) or not shown.get(id(t), True):
+            continue
+        box = t.get_window_extent(renderer)
+        if box.width > 0 and (box.x0 < -1 or box.y0 < -1 or box.x1 > width + 1 or box.y1 > height + 1):
+            out.append(f"cut by the figure's edge: {t.get_text()[:40]!r}")
+    for ax in fig.axes:
+        for axis, lo in ((ax.xaxis, "x0"), (ax.yaxis, "y0")):
+            labels = [lab for tick in axis.get_major_ticks() for lab in (tick.label1,)
+                      if shown.get(id(lab)) and lab.get_text().strip()]
+            boxes = sorted((lab.get_window_extent(renderer) for lab in labels), key=lambda b: getattr(b, lo))
+            for a, b in zip(boxes, boxes[1:]):
+                if a.overlaps(b) and a.width > 0 and b.width > 0:
+                    out.append(f"tick labels overlap on the {axis.axis_name} axis of {ax.get_title()[:30]!r}")
+                    break
+    return out
+
+
+def smallest_text_pt(fig) -> float:
+    """The smallest font size of any text the drawn ``fig`` shows (tick labels, legends, annotations)."""
+    from matplotlib.text import Text
+    sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()
+             and t.get_window_extent().width > 0]
+    return min(sizes) if sizes else MIN_TEXT_PT
 
 
 def _drawn(fig, pad_inches: float = 0.04):
@@ -531,5 +825,5 @@ def figure_index(ds):
         command = f'<details><summary>command</summary><code>{html.escape(str(f.command))}</code></details>' \
             if str(f.command).strip() else ""
         rows.append(f"<tr><th>{html.escape(key)}</th><td>{title}</td><td>{where}</td><td>{data}{command}</td></tr>")
-    return _HTML('<table class="xr3-table xr3-figure-index"><thead><tr><th>thesis</th><th>title</th><th>in this book</th>'
-                 f'<th>dataset and variables</th></tr></thead><tbody>{"".join(rows)}</tbody></table>')
+    return _HTML('<div class="xr3-scroll"><table class="xr3-table xr3-figure-index"><thead><tr><th>thesis</th><th>title</th>'
+                 f'<th>in this book</th><th>dataset and variables</th></tr></thead><tbody>{"".join(rows)}</tbody></table></div>')

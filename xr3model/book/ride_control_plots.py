@@ -34,7 +34,7 @@ def bode(ds: xr.Dataset):
         w = ds.loop_omega.values
         axes[1, 0].semilogx(w, 20 * np.log10(np.abs(x.loop_sensitivity)), color=c, label=f"{v:g} kt")
         axes[1, 1].semilogx(w, 20 * np.log10(np.abs(x.comp_sensitivity)), color=c)
-    axes[0, 0].set(xlabel="encounter frequency ω_e [rad/s]", ylabel="|α| per ft of wave amplitude [rad/s² per ft]",
+    axes[0, 0].set(xlabel="encounter frequency ω_e [rad/s]", ylabel="|α| [rad/s²]\nper ft of wave",
                    title="pitch acceleration (dashed: passive fin)")
     axes[0, 1].set(xlabel="encounter frequency ω_e [rad/s]", ylabel="|θ| per unit wave slope", title="pitch")
     axes[1, 0].set(xlabel="ω [rad/s]", ylabel="|S| [dB, 20 log₁₀]", title="sensitivity at the fin command")
@@ -44,7 +44,7 @@ def bode(ds: xr.Dataset):
     for ax in axes[1]:
         ax.axhline(0.0, color="grey", lw=0.8)
         ax.set_ylim(-40, 10)
-    axes[0, 0].legend(fontsize=6.5, ncol=2)
+    axes[0, 0].legend(ncol=2)
     return fig
 
 
