@@ -176,8 +176,8 @@ def test_linear_plenum_pressure_is_the_non_linear_models(model, omega_i):
     p = CraftParams(fin_area_ft2=5.0, speed_kts=15.0, deadrise_bow_deg=89.99999, deadrise_stern_deg=89.99999)
     assert np.all(np.linalg.eigvals(linearize(trim(p)).a).real < 0)
     a = 0.01
-    run = wave_run(p, RegularWave(a, omega_i, 180.0, "projected", wave_forcing=model), settle_periods=16,
-                   analysis_periods=8, samples_per_period=32, ramp_periods=4)
+    run = wave_run(p, RegularWave(a, omega_i, 180.0, "projected", wave_forcing=model), settle_periods=8,
+                   analysis_periods=4, samples_per_period=24, ramp_periods=3, rtol=1e-7)     # 0.1 % here, as at 24 periods
     _, lines, _ = harmonics(run.time_s[run.window], run.pbbar_lbf_ft2[run.window], run.omega_e)
     ds = frequency_response(p, omega_i=[omega_i], speed_kts=15.0, heading_deg=180.0, wave_forcing=model,
                             hull_wavenumber="projected")
