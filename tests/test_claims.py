@@ -235,7 +235,7 @@ def test_table_gives_every_status_and_says_which_sibling_matches():
 
 
 def test_calibrated_claims_are_the_ones_the_readings_were_chosen_on():
-    by = readings.calibrated_by()
+    by = checks.calibrated_by()
     assert set(by) <= set(KEYS), sorted(set(by) - set(KEYS))
     for c in checks.CHECKS:
         assert (c.kind == "calibrated") == (c.key in by and c.claim.kind == "model"), c.key
@@ -303,7 +303,7 @@ def test_the_headline_counts_a_feature_once():
 
 # --- item 2: calibration complete -------------------------------------------------------------------------------
 def test_calibration_follows_the_readings_rules():
-    by = readings.calibrated_by()
+    by = checks.calibrated_by()
     f = checks.features()
     explicit = {k for r in readings.READINGS for k in r.calibrated_on}
     at_mode = {c.key for c in checks.CHECKS for r in readings.READINGS if r.mode and calibration.at_mode(c, r.mode)}

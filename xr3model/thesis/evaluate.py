@@ -14,7 +14,7 @@ import xarray as xr
 
 from xr3model.thesis import statements
 from xr3model.thesis.grids import Axis
-from xr3model.thesis.readings import CHOSEN, ChecksReading, calibrated_by
+from xr3model.thesis.readings import CHOSEN, ChecksReading
 from xr3model.thesis.tolerance import TOLERANCE_CLASSES, Band
 
 STATUSES = ("reproduced", "differs", "beside", "not reproducible", "not found")
@@ -57,6 +57,7 @@ class Check:
     note: str = ""
     feature: str = ""                             # checks of one computed feature (two thesis numbers)
     criterion: str = ""                           # the test, where the check decides it itself (an inequality)
+    calibrated_by: tuple[str, ...] = ()           # the readings chosen on it (set when the checks are gathered)
 
     def band(self) -> Band | None:
         cls = TOLERANCE_CLASSES[self.claim.resolution]
@@ -68,7 +69,7 @@ class Check:
             return "other model"
         if self.claim.kind == "arithmetic":
             return "consistency"
-        return "calibrated" if self.key in calibrated_by() else "independent"
+        return "calibrated" if self.calibrated_by else "independent"
 
 
 def evaluate_check(c: Check, ds: xr.Dataset, reading: ChecksReading = CHOSEN, grid: Callable | None = None) -> dict:

@@ -1,7 +1,8 @@
 """Calibration: the readings of the unclear or conflicting source (book page *Reading the source*), the thesis
 numbers each was chosen on, and the documented alternatives that :mod:`xr3model.study.sensitivity` re-runs.
 
-**Which claims a reading calibrates** (issue 25, item 2; :func:`calibrated_by`).  A reading chosen by matching
+**Which claims a reading calibrates** (issue 25, item 2; evaluated by :func:`xr3model.thesis.calibration.calibrated`
+when the checks are gathered, and carried by each check as ``Check.calibrated_by``).  A reading chosen by matching
 thesis numbers calibrates
 
 (a) the claims it was chosen on (``Reading.calibrated_on``), and every claim stating the same quantity
@@ -24,7 +25,6 @@ A reading chosen from the source's text or cards alone (the listing's speed card
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 
 @dataclass(frozen=True)
@@ -98,30 +98,6 @@ READINGS = (
             "constant sidewall area as the earlier model (A_s = W_s L = 18.75 ft²)", (),
             {"constant sidewall W_s (Gerba and Thaler)": {"ws0_ft": 0.9375}}),
 )
-
-
-#: The calibration rule's evaluation over every check (:func:`xr3model.thesis.calibration.calibrated`), set by
-#: :mod:`xr3model.thesis.checks` when it has gathered them (so that this module imports neither).
-_CALIBRATION: list = []
-
-
-def use_calibration(provider) -> None:
-    """Register the function that evaluates the rule over the checks (called once, by ``thesis.checks``)."""
-    _CALIBRATION[:] = [provider]
-    calibrated_by.cache_clear()
-
-
-@lru_cache(maxsize=1)
-def calibrated_by() -> dict[str, list[str]]:
-    """Claim key → the readings that calibrate it, by rules (a), (b) and (c) of the module
-    (:mod:`xr3model.thesis.calibration`); only rule (a) until the checks are gathered."""
-    if _CALIBRATION:
-        return _CALIBRATION[0]()
-    out: dict[str, list[str]] = {}
-    for r in READINGS:
-        for key in r.calibrated_on:
-            out.setdefault(key, []).append(r.name)
-    return out
 
 
 @dataclass(frozen=True)

@@ -30,7 +30,6 @@ LIGHT_DAMPING = 0.1
 #: slope is fitted on); a resonance is *sharper* (*markedly peaked* against *relatively flat*) when its 3 dB width
 #: is narrower by more than one step of the sweep the thesis saw it on (:func:`width_margin`: its 3 dB points are
 #: grid points, so a width is known to one step), e.g. a width ratio of 0.99995 is not "sharper".
-LEVEL_MARGIN_DB = DB_MARGIN
 SLOPE_MARGIN_DB_PER_OCTAVE = DB_MARGIN
 
 

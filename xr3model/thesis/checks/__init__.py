@@ -11,6 +11,7 @@ the table's ``sensitivity`` column reads what the latter stored (:func:`sensitiv
 
 from __future__ import annotations
 
+from dataclasses import replace
 from functools import lru_cache
 from importlib import resources
 from io import StringIO
@@ -22,7 +23,6 @@ import xarray as xr
 from xr3model.thesis import calibration as _calibration
 from xr3model.thesis import evaluate as _evaluate
 from xr3model.thesis import features as _features
-from xr3model.thesis import readings as _readings
 from xr3model.thesis import reductions as _reductions
 from xr3model.thesis.checks import (
     bode_ahead,
@@ -39,11 +39,24 @@ from xr3model.thesis.readings import CHOSEN, ChecksReading
 
 __all__ = ["CHECKS", "COLUMNS", "STATUSES", "Check", "Result", "counts", "evaluate_check", "headline", "studies", "table",
            "sensitivity_text", "SENSITIVITY_FILE", "SENSITIVITY_SKIP", "features", "stored_sensitivity", "grid_reading",
-           "headline_counts"]
+           "headline_counts", "calibrated_by"]
 
-#: Every check, chapter by chapter (the order of the claims table).
-CHECKS: list[Check] = [*trim_table.CHECKS, *root_locus.CHECKS, *describing_function.CHECKS, *time_validation.CHECKS,
-                       *bode_ahead.CHECKS, *wavelength_nulls.CHECKS, *pitch_spectra.CHECKS, *ride_control.CHECKS]
+def _calibrated(rows: list[Check]) -> list[Check]:
+    """The rows with the readings that calibrate each (:func:`xr3model.thesis.calibration.calibrated` over all of
+    them: rules (b) and (c) need every check and its feature)."""
+    by = _calibration.calibrated(rows, _features.group(rows, lambda c: c.claim.kind))
+    return [replace(c, calibrated_by=tuple(by.get(c.key, ()))) for c in rows]
+
+
+#: Every check, chapter by chapter (the order of the claims table), each with the readings that calibrate it.
+CHECKS: list[Check] = _calibrated([*trim_table.CHECKS, *root_locus.CHECKS, *describing_function.CHECKS,
+                                   *time_validation.CHECKS, *bode_ahead.CHECKS, *wavelength_nulls.CHECKS,
+                                   *pitch_spectra.CHECKS, *ride_control.CHECKS])
+
+
+def calibrated_by() -> dict[str, list[str]]:
+    """Claim key → the readings that calibrate it."""
+    return {c.key: list(c.calibrated_by) for c in CHECKS if c.calibrated_by}
 
 #: The stored sensitivity table (package data, written by ``xr3 claims sensitivity``).
 SENSITIVITY_FILE = "data/claims_sensitivity.csv"
@@ -60,9 +73,6 @@ def features() -> dict[str, str]:
 @lru_cache(maxsize=1)
 def _feature_map() -> tuple:
     return tuple(_features.group(CHECKS, lambda c: c.claim.kind).items())
-
-
-_readings.use_calibration(lambda: _calibration.calibrated(CHECKS, features()))
 
 
 def grid_reading(c: Check, ds: xr.Dataset, reading: ChecksReading = CHOSEN):

@@ -27,7 +27,7 @@ from xr3model.thesis.reductions import (
     sharp,
     wavelength_at,
 )
-from xr3model.thesis.tolerance import DB_MARGIN, LEVEL_MARGIN_DB, PROMINENCE_WINDOW, SLOPE_MARGIN_DB_PER_OCTAVE
+from xr3model.thesis.tolerance import DB_MARGIN, PROMINENCE_WINDOW, SLOPE_MARGIN_DB_PER_OCTAVE
 
 STUDY = "bode_ahead"
 AHEAD = dict(heading_deg=180.0)
@@ -95,7 +95,7 @@ def pitch_peak_smaller(v_hi, v_lo, ds, reading):
     """The pitch resonance is lower at ``v_hi`` than at ``v_lo``."""
     a = _resonance(ds, reading, "pitch", PITCH_RESONANCE[v_hi], v_hi).y
     b = _resonance(ds, reading, "pitch", PITCH_RESONANCE[v_lo], v_lo).y
-    return Result(a - b, a < b - LEVEL_MARGIN_DB, f"pitch peak {a:.2f} dB at {v_hi:g} kts, {b:.2f} dB at {v_lo:g} kts "
+    return Result(a - b, a < b - DB_MARGIN, f"pitch peak {a:.2f} dB at {v_hi:g} kts, {b:.2f} dB at {v_lo:g} kts "
                   "(smaller: by more than 3 dB)")
 
 
@@ -118,7 +118,7 @@ def heave_vs_lm_spread(ds, reading):
                   "(V.E.1.c), 15 (VII.B) dB")
 
 
-_A, _N = statements.AHEAD, statements.NULLS
+AHEAD_CLAIMS, NULL_CLAIMS = statements.AHEAD, statements.NULLS
 _SHARP = "'very sharp' / 'characteristic' / 'distinctly visible': deeper than 3 dB"
 _SHALLOW = ("'shallow' is taken against the very sharp null at 8.36 (no depth bound): ch. V.E.1.d calls the same null, "
             "L/λ = 1/4, distinct")
@@ -129,39 +129,39 @@ _HEAVE_NULLS_OMEGA_I = (("heave_null_n1", 3.14, (10.0, 20.0, 30.0)), ("heave_nul
 
 CHECKS = (
     # ---- the resonances ---------------------------------------------------------------------------------
-    *(Check(f"ahead.{key}", _A[key], STUDY, partial(resonance, var, target, v), axis=ahead_axis(v),
+    *(Check(f"ahead.{key}", AHEAD_CLAIMS[key], STUDY, partial(resonance, var, target, v), axis=ahead_axis(v),
             feature=f"{var} resonance {v:g} kts")
       for key, var, target, v in (("heave_peak_10kts", "heave", 3.39, 10.0), ("heave_peak_30kts", "heave", 6.45, 30.0),
                                   ("heave_peak_30kts_alt", "heave", 6.46, 30.0), ("pitch_peak_10kts", "pitch", 3.39, 10.0),
                                   ("pitch_resonance_20kts", "pitch", 5.0, 20.0), ("pitch_peak_30kts", "pitch", 6.46, 30.0))),
-    Check("ahead.pitch_flattening_20kts", _A["pitch_flattening_20kts"], STUDY, pitch_flattening,
+    Check("ahead.pitch_flattening_20kts", AHEAD_CLAIMS["pitch_flattening_20kts"], STUDY, pitch_flattening,
           feature="pitch resonance 20 kts", note="a flat top spanning the thesis's grid points 4.68 and 5.0"),
-    Check("ahead.pitch_decreases_below_resonance", _A["pitch_decreases_below_resonance"], STUDY, pitch_decreases_below,
+    Check("ahead.pitch_decreases_below_resonance", AHEAD_CLAIMS["pitch_decreases_below_resonance"], STUDY, pitch_decreases_below,
           note="at each speed: on the thesis's grid, a fall of at most 3 dB from 1 rad/s to a minimum in the octave below the resonance"),
-    Check("ahead.pitch_smaller_20_than_10kts", _A["pitch_smaller_20_than_10kts"], STUDY, partial(pitch_peak_smaller, 20.0, 10.0)),
-    Check("ahead.pitch_smaller_30_than_20kts", _A["pitch_smaller_30_than_20kts"], STUDY, partial(pitch_peak_smaller, 30.0, 20.0)),
+    Check("ahead.pitch_smaller_20_than_10kts", AHEAD_CLAIMS["pitch_smaller_20_than_10kts"], STUDY, partial(pitch_peak_smaller, 20.0, 10.0)),
+    Check("ahead.pitch_smaller_30_than_20kts", AHEAD_CLAIMS["pitch_smaller_30_than_20kts"], STUDY, partial(pitch_peak_smaller, 30.0, 20.0)),
     # ---- the nulls -------------------------------------------------------------------------------------
-    Check("ahead.heave_shallow_null_10kts", _A["heave_shallow_null_10kts"], STUDY, partial(null, "heave", 3.0, 10.0),
+    Check("ahead.heave_shallow_null_10kts", AHEAD_CLAIMS["heave_shallow_null_10kts"], STUDY, partial(null, "heave", 3.0, 10.0),
           axis=ahead_axis(10.0), note=_SHALLOW),
-    Check("ahead.heave_null_10kts", _A["heave_null_10kts"], STUDY, partial(null, "heave", 8.36, 10.0), axis=ahead_axis(10.0),
+    Check("ahead.heave_null_10kts", AHEAD_CLAIMS["heave_null_10kts"], STUDY, partial(null, "heave", 8.36, 10.0), axis=ahead_axis(10.0),
           require=partial(sharp, "heave", 8.36, 10.0), note=_SHARP),
-    Check("ahead.heave_null_20kts", _A["heave_null_20kts"], STUDY, partial(null, "heave", 14.0, 20.0), axis=ahead_axis(20.0),
+    Check("ahead.heave_null_20kts", AHEAD_CLAIMS["heave_null_20kts"], STUDY, partial(null, "heave", 14.0, 20.0), axis=ahead_axis(20.0),
           require=partial(sharp, "heave", 14.0, 20.0), note=_SHARP),
-    Check("ahead.heave_null_30kts", _A["heave_null_30kts"], STUDY, partial(null, "heave", 20.0, 30.0), axis=ahead_axis(30.0)),
-    Check("ahead.pitch_null_10kts", _A["pitch_null_10kts"], STUDY, partial(null, "pitch", 11.54, 10.0), axis=ahead_axis(10.0),
+    Check("ahead.heave_null_30kts", AHEAD_CLAIMS["heave_null_30kts"], STUDY, partial(null, "heave", 20.0, 30.0), axis=ahead_axis(30.0)),
+    Check("ahead.pitch_null_10kts", AHEAD_CLAIMS["pitch_null_10kts"], STUDY, partial(null, "pitch", 11.54, 10.0), axis=ahead_axis(10.0),
           require=partial(sharp, "pitch", 11.54, 10.0), note=_SHARP),
-    Check("ahead.pitch_null_20kts", _A["pitch_null_20kts"], STUDY, partial(null, "pitch", 20.0, 20.0), axis=ahead_axis(20.0)),
+    Check("ahead.pitch_null_20kts", AHEAD_CLAIMS["pitch_null_20kts"], STUDY, partial(null, "pitch", 20.0, 20.0), axis=ahead_axis(20.0)),
     # ---- the roll-offs ---------------------------------------------------------------------------------
-    Check("ahead.pitch_rolloff_20kts", _A["pitch_rolloff_20kts"], STUDY, partial(rolloff, "pitch", 5.0, 20.0)),
-    Check("ahead.pitch_steeper_from_peak_20kts", _A["pitch_steeper_from_peak_20kts"], STUDY, steeper_from_peak),
-    Check("ahead.pitch_rolloff_30kts", _A["pitch_rolloff_30kts"], STUDY, partial(rolloff, "pitch", 6.46, 30.0)),
-    Check("ahead.heave_rolloff_30kts", _A["heave_rolloff_30kts"], STUDY, partial(rolloff, "heave", 6.45, 30.0)),
-    Check("ahead.heave_shallower_30kts", _A["heave_shallower_30kts"], STUDY, heave_shallower),
+    Check("ahead.pitch_rolloff_20kts", AHEAD_CLAIMS["pitch_rolloff_20kts"], STUDY, partial(rolloff, "pitch", 5.0, 20.0)),
+    Check("ahead.pitch_steeper_from_peak_20kts", AHEAD_CLAIMS["pitch_steeper_from_peak_20kts"], STUDY, steeper_from_peak),
+    Check("ahead.pitch_rolloff_30kts", AHEAD_CLAIMS["pitch_rolloff_30kts"], STUDY, partial(rolloff, "pitch", 6.46, 30.0)),
+    Check("ahead.heave_rolloff_30kts", AHEAD_CLAIMS["heave_rolloff_30kts"], STUDY, partial(rolloff, "heave", 6.45, 30.0)),
+    Check("ahead.heave_shallower_30kts", AHEAD_CLAIMS["heave_shallower_30kts"], STUDY, heave_shallower),
     # ---- against Loads and Motions and Aerojet --------------------------------------------------------------
-    *(Check(f"ahead.{key}", _A[key], STUDY, None, note=NO_LM)
+    *(Check(f"ahead.{key}", AHEAD_CLAIMS[key], STUDY, None, note=NO_LM)
       for key in ("heave_vs_lm_db", "pitch_vs_lm_db", "pitch_vs_lm_10kts_db", "heave_vs_lm_10kts_db", "pitch_vs_lm_20kts_db",
                   "heave_vs_lm_20kts_db", "pitch_vs_lm_30kts_db", "heave_vs_lm_30kts_db", "sharper_than_lm")),
-    *(Check(f"ahead.{key}", _A[key], STUDY, partial(null, var, target, v, kind=kind),
+    *(Check(f"ahead.{key}", AHEAD_CLAIMS[key], STUDY, partial(null, var, target, v, kind=kind),
             note="ours: the same feature of the linear model")
       for key, var, target, v, kind in (("lm_heave_peak_10kts", "heave", 3.39, 10.0, "max"),
                                         ("lm_heave_peak_30kts", "heave", 6.45, 30.0, "max"),
@@ -170,25 +170,25 @@ CHECKS = (
                                         ("lm_pitch_null_10kts", "pitch", 11.54, 10.0, "min"),
                                         ("aerojet_pitch_null_10kts", "pitch", 11.54, 10.0, "min"))),
     # ---- the thesis's own arithmetic ------------------------------------------------------------------------
-    Check("ahead.grid_interval", _A["grid_interval"], STUDY, grid_interval, criterion="largest interval < 0.1 rad/s (words)"),
-    Check("ahead.heave_null_omega_i_10kts", _A["heave_null_omega_i_10kts"], STUDY, partial(incident_at, 8.36, 10.0),
+    Check("ahead.grid_interval", AHEAD_CLAIMS["grid_interval"], STUDY, grid_interval, criterion="largest interval < 0.1 rad/s (words)"),
+    Check("ahead.heave_null_omega_i_10kts", AHEAD_CLAIMS["heave_null_omega_i_10kts"], STUDY, partial(incident_at, 8.36, 10.0),
           note="(V-8) inverted at 8.36 rad/s, 10 kts"),
-    Check("ahead.heave_null_wavelength_10kts", _A["heave_null_wavelength_10kts"], STUDY, partial(wavelength_at, 3.15),
+    Check("ahead.heave_null_wavelength_10kts", AHEAD_CLAIMS["heave_null_wavelength_10kts"], STUDY, partial(wavelength_at, 3.15),
           note="(V-6) at 3.15 rad/s"),
-    Check("ahead.heave_null_omega_i_20kts", _A["heave_null_omega_i_20kts"], STUDY, partial(incident_at, 14.0, 20.0),
+    Check("ahead.heave_null_omega_i_20kts", AHEAD_CLAIMS["heave_null_omega_i_20kts"], STUDY, partial(incident_at, 14.0, 20.0),
           note="(V-8) inverted at 14 rad/s, 20 kts"),
-    Check("ahead.heave_null_wavelength_20kts", _A["heave_null_wavelength_20kts"], STUDY,
+    Check("ahead.heave_null_wavelength_20kts", AHEAD_CLAIMS["heave_null_wavelength_20kts"], STUDY,
           partial(wavelength_at, incident_at(14.0, 20.0, None, None)), note="(V-6) at the ω_i of 14 rad/s, 20 kts"),
-    Check("ahead.heave_null_encounter_30kts", _A["heave_null_encounter_30kts"], STUDY,
+    Check("ahead.heave_null_encounter_30kts", AHEAD_CLAIMS["heave_null_encounter_30kts"], STUDY,
           partial(encounter_at, math.sqrt(2 * math.pi * G_THESIS / 20.0), 30.0),
           note="(V-8) at 30 kts of the 20 ft wave, ω_i = (2πG/20)^½"),
-    Check("ahead.null_wavelength_n2", _A["null_wavelength_n2"], STUDY, partial(wavelength_at, 4.46), note="(V-6) at 4.46"),
-    Check("ahead.null_wavelength_n3", _A["null_wavelength_n3"], STUDY, partial(wavelength_at, 5.58), note="(V-6) at 5.58"),
-    Check("ahead.lm_null_three_halves", _A["lm_null_three_halves"], STUDY, partial(quoted, 6.0 / 4.0), note="6.0 / 4.0"),
-    Check("ahead.heave_vs_lm_consistent", _A["heave_vs_lm_consistent"], STUDY, heave_vs_lm_spread,
+    Check("ahead.null_wavelength_n2", AHEAD_CLAIMS["null_wavelength_n2"], STUDY, partial(wavelength_at, 4.46), note="(V-6) at 4.46"),
+    Check("ahead.null_wavelength_n3", AHEAD_CLAIMS["null_wavelength_n3"], STUDY, partial(wavelength_at, 5.58), note="(V-6) at 5.58"),
+    Check("ahead.lm_null_three_halves", AHEAD_CLAIMS["lm_null_three_halves"], STUDY, partial(quoted, 6.0 / 4.0), note="6.0 / 4.0"),
+    Check("ahead.heave_vs_lm_consistent", AHEAD_CLAIMS["heave_vs_lm_consistent"], STUDY, heave_vs_lm_spread,
           note="one heave difference, quoted five times"),
     # ---- ch. V.E.1: the heave nulls against incident frequency, in every run that reaches them ---------------
-    *(Check(f"nulls.{key}_{int(v)}kts", _N[key], STUDY,
+    *(Check(f"nulls.{key}_{int(v)}kts", NULL_CLAIMS[key], STUDY,
             partial(null, "heave", target, v, coord="omega_i", span=omega_i_range(v)), axis=ahead_axis(v, "omega_i"),
             require=partial(sharp, "heave", target, v, coord="omega_i"),
             feature=f"heave null n={key[len('heave_null_n')]} {v:g} kts", note="'quite sharp': deeper than 3 dB")

@@ -47,16 +47,16 @@ def not_severe(ds, reading):
                                  f"little lift)")
 
 
-_R = statements.RIDE_CONTROL
+RIDE = statements.RIDE_CONTROL
 
 CHECKS = (
-    Check("ride.pitch_acceleration_ratio_trial", _R["pitch_acceleration_ratio"], STUDY,
+    Check("ride.pitch_acceleration_ratio_trial", RIDE["pitch_acceleration_ratio"], STUDY,
           partial(pitch_acceleration_ratio, sea=0),
           criterion="closed/open RMS pitch acceleration < 0.10 at every design speed in the design (trial) sea",
           note="our design (weights, sensors, servo of the chapter's settings); ref [9] is not available"),
-    Check("ride.pitch_acceleration_ratio_best", _R["pitch_acceleration_ratio"], STUDY, pitch_acceleration_ratio,
+    Check("ride.pitch_acceleration_ratio_best", RIDE["pitch_acceleration_ratio"], STUDY, pitch_acceleration_ratio,
           criterion="closed/open RMS pitch acceleration < 0.10 at some speed and sea"),
-    Check("ride.not_severe", _R["not_severe"], STUDY, not_severe,
+    Check("ride.not_severe", RIDE["not_severe"], STUDY, not_severe,
           criterion="stable at every frozen speed (continuous and sampled), min |1 + L| > 0.4, at a limit < 1 % of the "
                     "time over the design speeds"),
 )

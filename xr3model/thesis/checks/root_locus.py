@@ -30,16 +30,16 @@ def constant_without_planing(ds, reading):
 
 
 _LM = "Loads and Motions, with its own damping; ours: the linear pitch ω_n at that speed"
-_P = statements.PITCH_FREQUENCY
+PITCH = statements.PITCH_FREQUENCY
 
 CHECKS = (
-    Check("locus.lm_10kts", _P["lm_10kts"], STUDY, partial(pitch_natural_frequency, 10.0), note=_LM),
-    Check("locus.lm_20kts", _P["lm_20kts"], STUDY, partial(pitch_natural_frequency, 20.0), note=_LM),
-    Check("locus.lm_step_10kts", _P["lm_step_10kts"], STUDY, partial(pitch_natural_frequency, 10.0), note=_LM),
-    Check("locus.no_planing_10kts", _P["linear_without_planing"], STUDY, partial(pitch_natural_frequency, 10.0, cla=0.0),
+    Check("locus.lm_10kts", PITCH["lm_10kts"], STUDY, partial(pitch_natural_frequency, 10.0), note=_LM),
+    Check("locus.lm_20kts", PITCH["lm_20kts"], STUDY, partial(pitch_natural_frequency, 20.0), note=_LM),
+    Check("locus.lm_step_10kts", PITCH["lm_step_10kts"], STUDY, partial(pitch_natural_frequency, 10.0), note=_LM),
+    Check("locus.no_planing_10kts", PITCH["linear_without_planing"], STUDY, partial(pitch_natural_frequency, 10.0, cla=0.0),
           note="ours without planing (C_la = 0), I_yy 9620"),
-    Check("locus.no_planing_20kts", _P["linear_without_planing"], STUDY, partial(pitch_natural_frequency, 20.0, cla=0.0),
+    Check("locus.no_planing_20kts", PITCH["linear_without_planing"], STUDY, partial(pitch_natural_frequency, 20.0, cla=0.0),
           note="ours without planing (C_la = 0), I_yy 9620"),
-    Check("locus.no_planing_constant", _P["without_planing_constant"], STUDY, constant_without_planing),
-    Check("locus.lm_period_10kts", _P["lm_period_10kts"], STUDY, partial(quoted, 2 * math.pi / 1.64), note="2π / 1.64 s"),
+    Check("locus.no_planing_constant", PITCH["without_planing_constant"], STUDY, constant_without_planing),
+    Check("locus.lm_period_10kts", PITCH["lm_period_10kts"], STUDY, partial(quoted, 2 * math.pi / 1.64), note="2π / 1.64 s"),
 )

@@ -109,26 +109,26 @@ def pitch_rate_ratio(ds, reading):
 
 
 _RUN = "ours: the linear model run as the listing, at 33 ft/s from its own trim iteration"
-_P, _T = statements.PITCH_FREQUENCY, statements.TIME_DOMAIN
+PITCH, TIME_CLAIMS = statements.PITCH_FREQUENCY, statements.TIME_DOMAIN
 
 CHECKS = (
-    Check("step.pitch_rate_frequency", _P["step_linear"], STUDY, partial(pitch_rate_frequency, "linear"),
+    Check("step.pitch_rate_frequency", PITCH["step_linear"], STUDY, partial(pitch_rate_frequency, "linear"),
           note=_RUN + "; 2π / mean full period between zero crossings of ω(t)"),
-    Check("step.lm_pitch_rate_frequency", _P["step_lm"], STUDY, partial(pitch_rate_frequency, "lm"),
+    Check("step.lm_pitch_rate_frequency", PITCH["step_lm"], STUDY, partial(pitch_rate_frequency, "lm"),
           note="the same reduction on the Loads and Motions pitch rate, d TH1/dt of the listing's table"),
-    *(Check(f"step.{key}", _T[key], STUDY, None, note=NO_LM_SERIES)
+    *(Check(f"step.{key}", TIME_CLAIMS[key], STUDY, None, note=NO_LM_SERIES)
       for key in ("pbbar_error", "pbbar_greater_reduction", "pbbar_more_damped", "pbbar_pitch_coupling",
                   "pbbar_lm_tends_higher", "z2dot_overshoot")),
-    Check("step.draft_linear", _T["draft_linear"], STUDY, draft_linear,
+    Check("step.draft_linear", TIME_CLAIMS["draft_linear"], STUDY, draft_linear,
           note="'very well': within the paragraph's 'parts per thousand' (< 1 %)"),
-    Check("step.draft_tends_lower", _T["draft_tends_lower"], STUDY, draft_tends_lower, note=_RUN),
-    Check("step.draft_error", _T["draft_error"], STUDY, partial(largest, "err_lm_draft_pct", per=100), note=_RUN),
-    Check("step.pitch_rate_ratio", _T["pitch_rate_ratio"], STUDY, pitch_rate_ratio,
+    Check("step.draft_tends_lower", TIME_CLAIMS["draft_tends_lower"], STUDY, draft_tends_lower, note=_RUN),
+    Check("step.draft_error", TIME_CLAIMS["draft_error"], STUDY, partial(largest, "err_lm_draft_pct", per=100), note=_RUN),
+    Check("step.pitch_rate_ratio", TIME_CLAIMS["pitch_rate_ratio"], STUDY, pitch_rate_ratio,
           criterion="largest |ω|, peak-to-peak and RMS ratios each approximately 2 (±10 %)",
           note=_RUN + "; linear ω against d TH1/dt"),
-    Check("step.pitch_less_damped", _T["pitch_less_damped"], STUDY, pitch_less_damped, note=_RUN),
-    Check("step.pitch_greater", _T["pitch_greater"], STUDY, pitch_greater, note=_RUN),
-    Check("step.pitch_initial_down", _T["pitch_initial_down"], STUDY, pitch_initial_down, note=_RUN),
-    Check("step.pitch_decays_lower", _T["pitch_decays_lower"], STUDY, pitch_decays_lower, note=_RUN),
-    Check("step.pitch_error", _T["pitch_error"], STUDY, partial(largest, "err_lm_theta_pct", per=100), note=_RUN),
+    Check("step.pitch_less_damped", TIME_CLAIMS["pitch_less_damped"], STUDY, pitch_less_damped, note=_RUN),
+    Check("step.pitch_greater", TIME_CLAIMS["pitch_greater"], STUDY, pitch_greater, note=_RUN),
+    Check("step.pitch_initial_down", TIME_CLAIMS["pitch_initial_down"], STUDY, pitch_initial_down, note=_RUN),
+    Check("step.pitch_decays_lower", TIME_CLAIMS["pitch_decays_lower"], STUDY, pitch_decays_lower, note=_RUN),
+    Check("step.pitch_error", TIME_CLAIMS["pitch_error"], STUDY, partial(largest, "err_lm_theta_pct", per=100), note=_RUN),
 )

@@ -95,7 +95,7 @@ PITCH_PAIR = "pitch pair at 20 kts"
 _LISTING_RUN = "ours: the listing's iteration (1.85, 250 passes) at the listing's V = 33 ft/s"
 _LM_TABLE = "Loads and Motions, a six-degree-of-freedom model; ours as in the linear column"
 _LOOP = "the listing's loop (1.85, 250 passes; the text says 1.9 and 200) at 33 ft/s"
-_E = statements.EIGENVALUES
+EIGENVALUE_CLAIMS = statements.EIGENVALUES
 
 CHECKS = (
     *(row for k in ("pbbar_lbf_ft2", "draft_in", "theta_deg", "omega_p_rad_s") for row in (
@@ -113,17 +113,17 @@ CHECKS = (
     Check("trim.lm_xcg_ft", statements.TRIM_ITERATION["lm_xcg_ft"], STUDY, stored_xcg,
           note="ours: the X_cg of the listings, -0.125"),
     # ---- ch. III.F and II.E: the modes at 20 kts ---------------------------------------------------------
-    Check("modes.four_at_origin", _E["four_at_origin"], STUDY, four_at_origin, note="the 9-state matrix of Fig 4"),
-    Check("modes.structure", _E["structure"], STUDY, structure),
-    Check("modes.heave_pressure_real", _E["heave_pressure_real"], STUDY, partial(mode_eigenvalue, "real", "heave-pressure"),
+    Check("modes.four_at_origin", EIGENVALUE_CLAIMS["four_at_origin"], STUDY, four_at_origin, note="the 9-state matrix of Fig 4"),
+    Check("modes.structure", EIGENVALUE_CLAIMS["structure"], STUDY, structure),
+    Check("modes.heave_pressure_real", EIGENVALUE_CLAIMS["heave_pressure_real"], STUDY, partial(mode_eigenvalue, "real", "heave-pressure"),
           scale=HEAVE_PRESSURE_SCALE, feature="heave-pressure pair", note=AT_20_KTS),
-    Check("modes.heave_pressure_imag", _E["heave_pressure_imag"], STUDY, partial(mode_eigenvalue, "imag", "heave-pressure"),
+    Check("modes.heave_pressure_imag", EIGENVALUE_CLAIMS["heave_pressure_imag"], STUDY, partial(mode_eigenvalue, "imag", "heave-pressure"),
           scale=HEAVE_PRESSURE_SCALE, feature="heave-pressure pair", note=AT_20_KTS),
-    Check("modes.real", _E["real"], STUDY, partial(mode_eigenvalue, "real", "real"),
+    Check("modes.real", EIGENVALUE_CLAIMS["real"], STUDY, partial(mode_eigenvalue, "real", "real"),
           note=AT_20_KTS + "; -0.33 s-1 with the exact Jacobian instead of the ch. III coefficients"),
-    Check("modes.pitch_real", _E["pitch_real"], STUDY, partial(mode_eigenvalue, "real", "pitch"), scale=PITCH_PAIR_SCALE,
+    Check("modes.pitch_real", EIGENVALUE_CLAIMS["pitch_real"], STUDY, partial(mode_eigenvalue, "real", "pitch"), scale=PITCH_PAIR_SCALE,
           require=pitch_damped, note=AT_20_KTS + "; 'very lightly-damped': the sign must be negative", feature=PITCH_PAIR),
-    Check("modes.pitch_imag", _E["pitch_imag"], STUDY, partial(mode_eigenvalue, "imag", "pitch"), scale=PITCH_PAIR_SCALE,
+    Check("modes.pitch_imag", EIGENVALUE_CLAIMS["pitch_imag"], STUDY, partial(mode_eigenvalue, "imag", "pitch"), scale=PITCH_PAIR_SCALE,
           note=AT_20_KTS, feature=PITCH_PAIR),
-    Check("modes.pitch_lightly_damped", _E["pitch_lightly_damped"], STUDY, pitch_lightly_damped, feature=PITCH_PAIR),
+    Check("modes.pitch_lightly_damped", EIGENVALUE_CLAIMS["pitch_lightly_damped"], STUDY, pitch_lightly_damped, feature=PITCH_PAIR),
 )

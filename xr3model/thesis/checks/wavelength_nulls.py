@@ -92,7 +92,7 @@ def bulk_shorter_than_hull(ds, reading):
 def _l_over_lambda_row(key, target, kind, sharp_too, v):
     span = l_over_lambda_range(v)
     word = {"min": "null", "max": "node"}[kind]
-    return Check(f"nulls.{key}_{int(v)}kts", _N[key], STUDY,
+    return Check(f"nulls.{key}_{int(v)}kts", NULL_CLAIMS[key], STUDY,
                  partial(null, "heave", target, v, coord="l_over_lambda", span=span, kind=kind),
                  axis=ahead_axis(v, "l_over_lambda"),
                  require=partial(sharp, "heave", target, v, coord="l_over_lambda", span=span, kind=kind) if sharp_too else None,
@@ -100,7 +100,7 @@ def _l_over_lambda_row(key, target, kind, sharp_too, v):
                  + ("; 'distinct' / 'sharp': deeper than 3 dB" if sharp_too else "; 'less distinct': any depth"))
 
 
-_N = statements.NULLS
+NULL_CLAIMS = statements.NULLS
 #: Figs 23 and 25 (key, L/λ, null "min" or node "max", 'distinct'/'sharp'), held at every speed whose run reaches it.
 _L_OVER_LAMBDA = (("l_over_lambda_null_quarter", 0.25, "min", True), ("l_over_lambda_null_1", 1.0, "min", True),
                   ("l_over_lambda_null_2", 2.0, "min", True), ("l_over_lambda_null_3", 3.0, "min", True),
@@ -108,26 +108,26 @@ _L_OVER_LAMBDA = (("l_over_lambda_null_quarter", 0.25, "min", True), ("l_over_la
                   ("l_over_lambda_node_3_5", 3.5, "max", False), ("l_over_lambda_pitch_node", 0.3, "max", True))
 
 CHECKS = (
-    *(Check(f"nulls.{key}", _N[key], STUDY, partial(quoted, math.sqrt(2 * n * math.pi * G_THESIS / L_THESIS)),
+    *(Check(f"nulls.{key}", NULL_CLAIMS[key], STUDY, partial(quoted, math.sqrt(2 * n * math.pi * G_THESIS / L_THESIS)),
             note=f"(V-15) with n = {n}, G = 32, L = 20")
       for key, n in (("v15_n1", 1), ("v15_n2", 2), ("v15_n3", 3))),
     *(_l_over_lambda_row(key, target, kind, sharp_too, v)
       for key, target, kind, sharp_too in _L_OVER_LAMBDA for v in SPEEDS if _in_range(target, v)),
-    *(Check(f"nulls.pitch_node_omega_i_{int(v)}kts", _N["pitch_node_omega_i"], STUDY,
+    *(Check(f"nulls.pitch_node_omega_i_{int(v)}kts", NULL_CLAIMS["pitch_node_omega_i"], STUDY,
             partial(null, "heave", 1.75, v, coord="omega_i", span=omega_i_range(v), kind="max"),
             axis=ahead_axis(v, "omega_i"), note=f"the heave node of the pitch resonance, in ω_i, at {v:g} kts")
       for v in SPEEDS),
-    Check("nulls.pitch_node_in_pitch", _N["pitch_node_in_pitch"], STUDY, pitch_node_in_pitch),
-    Check("nulls.pitch_node_nearly_constant", _N["pitch_node_nearly_constant"], STUDY, pitch_node_nearly_constant,
+    Check("nulls.pitch_node_in_pitch", NULL_CLAIMS["pitch_node_in_pitch"], STUDY, pitch_node_in_pitch),
+    Check("nulls.pitch_node_nearly_constant", NULL_CLAIMS["pitch_node_nearly_constant"], STUDY, pitch_node_nearly_constant,
           note="'nearly cancel': the node's L/λ at 10, 20, 30 kts within 10 %"),
-    Check("nulls.pitch_heave_alternate", _N["pitch_heave_alternate"], STUDY, pitch_heave_alternate,
+    Check("nulls.pitch_heave_alternate", NULL_CLAIMS["pitch_heave_alternate"], STUDY, pitch_heave_alternate,
           note="at every speed, each heave null (node) of the text has a pitch node (null) within 10 % ('roughly')"),
-    Check("nulls.pitch_node_l_over_lambda", _N["pitch_node_l_over_lambda"], STUDY, partial(l_over_lambda_at, 1.75),
+    Check("nulls.pitch_node_l_over_lambda", NULL_CLAIMS["pitch_node_l_over_lambda"], STUDY, partial(l_over_lambda_at, 1.75),
           note="(V-6) at 1.75 rad/s"),
-    Check("nulls.pitch_node_encounter_low", _N["pitch_node_encounter_low"], STUDY, partial(encounter_at, 1.75, 10.0),
+    Check("nulls.pitch_node_encounter_low", NULL_CLAIMS["pitch_node_encounter_low"], STUDY, partial(encounter_at, 1.75, 10.0),
           note="(V-8) at 1.75 rad/s, 10 kts"),
-    Check("nulls.pitch_node_encounter_high", _N["pitch_node_encounter_high"], STUDY, partial(encounter_at, 1.75, 30.0),
+    Check("nulls.pitch_node_encounter_high", NULL_CLAIMS["pitch_node_encounter_high"], STUDY, partial(encounter_at, 1.75, 30.0),
           note="(V-8) at 1.75 rad/s, 30 kts"),
-    Check("nulls.bulk_shorter_than_hull", _N["bulk_shorter_than_hull"], STUDY, bulk_shorter_than_hull,
+    Check("nulls.bulk_shorter_than_hull", NULL_CLAIMS["bulk_shorter_than_hull"], STUDY, bulk_shorter_than_hull,
           criterion="> 50 % at each speed", note="'the bulk': more than half of the thesis's grid points at each speed"),
 )
