@@ -74,7 +74,7 @@ class Settings(SeaSettings):
     operability_hs_ft: list = setting([0.25, 0.5, 1.0, 2.0], "ft", "sea states drawn in the polar operability plot",
                                       lo=0.0, hi=30.0, lo_open=True, increasing=True)
     operability_steepness: float = setting(0.04, "1", "steepness 2 pi Hs/(g Tp^2) of the operability seas (1/25: "
-                                           "T_p/sqrt(H_s) of 4 s/m^0.5, where DNV-RP-C205 gives them gamma 3.15)",
+                                           "T_p/sqrt(H_s) of 4.01 s/m^0.5 with the listings' G, where DNV-RP-C205 gives them gamma 3.11)",
                                            lo=0.0, hi=1 / 15, lo_open=True)
     sim_components: int = setting(200, "1", "regular waves in a simulated sea", lo=10, hi=5000, integer=True)
     sim_duration_s: float = setting(240.0, "s", "analysed record of the linear check (after sim_settle_s)", lo=1.0,
