@@ -20,10 +20,10 @@ def _speed_colours(speeds):
 
 
 def bode(ds: xr.Dataset):
-    """Open (dashed) and closed (solid) loop per unit wave at each design speed: pitch acceleration per unit
+    """Open (dashed) and closed (solid) loop per unit wave at the verdict's speeds: pitch acceleration per unit
     wave amplitude, pitch per unit wave slope, against the encounter frequency; and |S|, |T| at the fin."""
     fig, axes = plt.subplots(2, 2, figsize=(COLUMN, 5.0))
-    colours = _speed_colours(ds.design_speed_kts.values)
+    colours = _speed_colours([v for v in ds.design_speed_kts.values if v in ds.verdict_speed_kts.values])
     for v, c in colours.items():
         x = ds.sel(design_speed_kts=v)
         we = x.bode_omega_e.values
@@ -90,13 +90,9 @@ def rms(ds: xr.Dataset):
         axes[1, 0].semilogy(v, x.rms_deflection_deg.sel(loop="closed"), color=c, label=lab)
         axes[1, 1].semilogy(v, x.rms_deflection_rate_deg_s.sel(loop="closed"), color=c, label=lab)
     axes[0, 1].axhline(0.1, color="k", lw=0.9, ls=":", label="ten percent (ch. VII.B)")
-    if "noise_ratio_pitch_acceleration" in ds:
-        for j, f in enumerate(ds.noise_factor.values):
-            if f == 1.0:
-                continue
-            axes[0, 1].plot(ds.design_speed_kts, ds.noise_ratio_pitch_acceleration.sel(noise_factor=f), "o", ms=3,
-                            mfc="none", color="grey" if f > 1 else "k",
-                            label=f"design sea, sensor noise × {f:g}")
+    for name, marker in (("quieter", "o"), ("probe", "s")):
+        axes[0, 1].plot(ds.verdict_speed_kts, ds.sensor_ratio_amplitude.sel(sensor_set=name), marker, ms=3.5,
+                        mfc="none", color="k", ls="none", label=f"design sea, {name} sensors")
     lim, rate = float(ds.deflection_limit_deg), float(ds.rate_limit_deg_s)
     axes[1, 0].axhline(lim / 3, color="C3", lw=0.8, ls="--", label=f"limit/3 ({lim:g}°/3)")
     axes[1, 1].axhline(rate / 3, color="C3", lw=0.8, ls="--", label=f"limit/3 ({rate:g}°/s / 3)")
@@ -106,6 +102,28 @@ def rms(ds: xr.Dataset):
     axes[1, 1].set(ylabel="RMS δ̇ [deg/s]", title="fin deflection rate", xlabel="speed [kt]")
     for ax in axes.flat:
         ax.legend(fontsize=6)
+    return fig
+
+
+def sea_map(ds: xr.Dataset):
+    """Closed over open RMS pitch acceleration of the scheduled controller (designed for the trial sea) over the
+    sea's peak frequency and speed, one panel per significant height; contours at 0.1, 0.2, 0.5 and 1."""
+    hs = ds.map_hs_ft.values
+    fig, axes = plt.subplots(2, 2, figsize=(COLUMN, 4.6), sharex=True, sharey=True)
+    r = ds.map_ratio_pitch_acceleration
+    for ax, h in zip(axes.flat, hs):
+        z = r.sel(map_hs_ft=h).values
+        im = ax.pcolormesh(ds.map_peak_rad_s, ds.map_speed_kts, z, vmin=0.0, vmax=1.0, cmap="viridis", shading="nearest")
+        cs = ax.contour(ds.map_peak_rad_s, ds.map_speed_kts, z, levels=[0.1, 0.2, 0.5, 1.0], colors="w", linewidths=0.8)
+        ax.clabel(cs, fmt="%g", fontsize=6.5)
+        ax.plot([2 * np.pi / float(ds.attrs.get("study_tp_s", 2 * np.pi / 2.2))] * 2, [r.map_speed_kts.min(),
+                r.map_speed_kts.max()], color="C3", lw=0.8, ls="--")
+        ax.set_title(f"H_s {h:g} ft (worst {np.nanmax(z):.2f})")
+    for ax in axes[1]:
+        ax.set_xlabel("sea's peak ω_p [rad/s]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("speed [kt]")
+    fig.colorbar(im, ax=axes, shrink=0.8, label="closed / open")
     return fig
 
 

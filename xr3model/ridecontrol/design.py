@@ -8,8 +8,9 @@ than ten percent of the open loop response"), handed out as python-control objec
   brief's α, ω, δ: α and ω both vanish for a steady pitch, and without it the regulator cancels the
   hull's own pitch stiffness (the platforming limit of ride control) and leaves a loop with |L| = 1 at
   low frequency.
-* **Kalman filter**: ``control.lqe`` on the design model (the plant of ``plant.py`` with the wave filters of
-  ``estimator.py``) with the two sensors, plus a small white noise of intensity ``input_noise`` on the fin
+* **Kalman filter**: ``control.lqe`` on the design model (the plant of ``plant.py`` driven by the one coherent
+  wave of ``wave_model.py``) with the sensors of ``estimator.py`` (gyro, accelerometer and the optional bow
+  probe), plus a small white noise of intensity ``input_noise`` on the fin
   command (the fin's lift is uncertain: ventilation, the flow at the stern); that term is also the
   loop-transfer-recovery knob of Doyle and Stein (1981) that buys back the input margins LQG does not
   guarantee.
@@ -22,20 +23,17 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from xr3model.model import forces
 from xr3model.params import CraftParams
-from xr3model.ridecontrol.estimator import Sensors, WaveFilter, fit_wave_filter
+from xr3model.ridecontrol.estimator import Sensors
 from xr3model.ridecontrol.performance import ControllerMatrices, closed_loop, loop_transfer
-from xr3model.ridecontrol.plant import MEASUREMENTS, STATE, TRIAL_SEA, Actuator, Plant, Sea, actuated_plant
+from xr3model.ridecontrol.plant import STATE, TRIAL_SEA, Actuator, Plant, Sea, actuated_plant
+from xr3model.ridecontrol.wave_model import POLE_PAIRS, WaveModel, fit_wave_model
 
 #: Intensity of the white noise on the fin command in the Kalman filter (rad² s; module docstring), the loop-transfer-
-#: recovery knob.  With the fin's wave forcing in the wave model the estimator is wider-band, and 1e-7 left the
-#: 50 Hz loop's min |1 + L| at 0.14 at 35 kts and 44° of phase margin at 30 kts.  Measured at 10 / 20 / 35 kts:
-#: 2e-7 gives sampled-loop min |1 + L| 0.38 / 0.29 / 0.18; 1e-6 gives 0.59 / 0.52 / 0.32, phase margin 83° or more,
-#: gain margin 15 dB or more, delay margin 84 / 35 / 16 ms; 1e-5 gives 0.79 / 0.71 / 0.47 but a crossover of
-#: 218 rad/s at 35 kts, above the 157 rad/s Nyquist frequency.  1e-6 is the compromise; the loop's bandwidth at
-#: high speed (the fin's lift grows as V²) is what limits the sampled-data margin.
-INPUT_NOISE_RAD2_S = 1e-6
+#: recovery knob, taken in decades as the smallest that gives the sampled-data (50 Hz) loop min |1 + L| ≥ 0.5 at every
+#: speed of the chapter's 5–35 kts grid.  Measured with the coherent wave model, at 35 kts (the worst speed): 1e-6 gives
+#: 0.42, 1e-5 0.499, 1e-4 0.522; the closed/open ratio at 20 kts in the trial sea moves from 0.156 to 0.161 to 0.163.
+INPUT_NOISE_RAD2_S = 1e-4
 
 
 @dataclass(frozen=True)
@@ -68,7 +66,7 @@ class Design:
     """One LQG design at one speed: the plant, the design model and its gains, and the Riccati solutions."""
 
     plant: Plant
-    wave_filter: WaveFilter
+    wave_model: WaveModel
     weights: Weights
     sensors: Sensors
     input_noise: float
@@ -93,11 +91,10 @@ class Design:
         return self.matrices.statespace()
 
     def design_model(self) -> control.StateSpace:
-        """The plant with the wave filters: inputs δ_c and the filters' white noises, outputs the measurements."""
+        """The plant driven by the wave model: inputs δ_c and the wave's white noise, outputs the measurements."""
         m = self.matrices
-        return control.ss(m.aa, np.hstack([m.ba, self.g[:, :len(self.wave_filter.rows)]]), m.cy, 0,
-                          inputs=["delta_cmd"] + [f"wave_noise_{r}" for r in self.wave_filter.rows],
-                          outputs=list(MEASUREMENTS))
+        return control.ss(m.aa, np.hstack([m.ba, self.g[:, :1]]), m.cy, 0, inputs=["delta_cmd", "wave_noise"],
+                          outputs=list(self.plant.measurements), states=design_states(self.wave_model))
 
     def closed_loop(self) -> control.StateSpace:
         return closed_loop(self.plant, self.matrices)
@@ -106,9 +103,9 @@ class Design:
         return loop_transfer(self.plant, self.matrices)
 
 
-def design_states(wave_filter: WaveFilter) -> list[str]:
-    """Names of the design model's states."""
-    return list(STATE) + [f"wave_{forces.STATE[r]}_{part}" for r in wave_filter.rows for part in ("int", "force")]
+def design_states(wave_model: WaveModel) -> list[str]:
+    """Names of the design model's states: the plant's, then the wave model's (w_0, w_1, ...)."""
+    return list(STATE) + [f"wave_{i}" for i in range(wave_model.order)]
 
 
 def _stabilisable(a, b, tol=1e-9) -> list[complex]:
@@ -125,7 +122,7 @@ def _stabilisable(a, b, tol=1e-9) -> list[complex]:
 
 def design(p: CraftParams, weights: Weights = Weights(), sensors: Sensors = Sensors(), actuator: Actuator = Actuator(),
            sea: Sea | None = None, *, wave_forcing: str = "seals", input_noise: float = INPUT_NOISE_RAD2_S,
-           hull_wavenumber: str = "projected") -> Design:
+           hull_wavenumber: str = "projected", wave_model_pairs: int = POLE_PAIRS) -> Design:
     """The LQG design of the module docstring at ``p`` (its speed); ``sea`` the design sea (default
     :data:`~xr3model.ridecontrol.plant.TRIAL_SEA`, the ch. VI trial's).
 
@@ -136,22 +133,21 @@ def design(p: CraftParams, weights: Weights = Weights(), sensors: Sensors = Sens
     if not (np.isfinite(input_noise) and input_noise >= 0):
         raise ValueError(f"input_noise={input_noise!r} must be >= 0 rad2 s")
     sea = sea or TRIAL_SEA
-    plant = actuated_plant(p, actuator)
+    plant = actuated_plant(p, actuator, probe_ahead_ft=sensors.probe_ahead_ft)
     if p.fin_area_ft2 == 0 or p.speed_ft_s == 0:
         name = "fin_area_ft2" if p.fin_area_ft2 == 0 else "speed_kts"
         unstable = [l for l in np.linalg.eigvals(plant.model.a) if l.real >= 0]
         what = f"the modes {', '.join(f'{l:.3g}' for l in unstable)} are unstable and " if unstable else ""
         raise ValueError(f"{name}={getattr(p, name)!r}: the design is not stabilisable: the fin has no lift there, "
                          f"so {what}no mode can be moved by the fin")
-    filt = fit_wave_filter(plant, sea, wave_forcing, hull_wavenumber)
-    aw, gw, ew = filt.matrices()
-    nw = aw.shape[0]
+    wave = fit_wave_model(plant, sea, wave_forcing, hull_wavenumber, pairs=wave_model_pairs)
+    nw = wave.order
     n = 6 + nw
     aa = np.zeros((n, n))
-    aa[:6, :6], aa[6:, 6:] = plant.a, aw
-    aa[:5, 6:] = ew
+    aa[:6, :6], aa[6:, 6:] = plant.a, wave.a
+    aa[:6, 6:] = plant.e @ wave.c
     ba = np.vstack([plant.b, np.zeros((nw, 1))])
-    cy = np.hstack([plant.c_y, plant.f_y @ ew])
+    cy = np.hstack([plant.c_y, plant.f_y @ wave.c])
     bad = _stabilisable(aa, ba)
     if bad:
         raise ValueError(f"speed_kts={p.speed_kts!r}: the design is not stabilisable: the fin cannot move the "
@@ -164,14 +160,15 @@ def design(p: CraftParams, weights: Weights = Weights(), sensors: Sensors = Sens
     w = np.diag([weights.pitch_acceleration, weights.pitch_rate, weights.pitch_angle, weights.deflection,
                  weights.deflection_rate])
     q, r, ncross = cz.T @ w @ cz, dz.T @ w @ dz, cz.T @ w @ dz
+    q = (q + q.T) / 2
     k, x_lqr, lqr_poles = control.lqr(aa, ba, q, r, ncross)
-    g = np.hstack([np.vstack([np.zeros((6, len(filt.rows))), gw]), ba])
-    qn = np.diag([1.0] * len(filt.rows) + [input_noise])
+    g = np.hstack([np.concatenate([np.zeros(6), wave.b])[:, None], ba])
+    qn = np.diag([1.0, input_noise])
     detect = _stabilisable(aa.T, cy.T)
     if detect:
         raise ValueError(f"gyro_noise_deg_s_rthz: the Kalman filter is not detectable with the gyro and the "
                          f"accelerometer: the mode(s) {', '.join(f'{l:.3g}' for l in detect)} are not seen")
     l, p_kf, kf_poles = control.lqe(aa, g, cy, qn, rn)
     mats = ControllerMatrices(aa, ba, cy, np.asarray(k), np.asarray(l))
-    return Design(plant, filt, weights, sensors, input_noise, mats, q, r, ncross, np.asarray(x_lqr), np.asarray(p_kf),
+    return Design(plant, wave, weights, sensors, input_noise, mats, q, r, ncross, np.asarray(x_lqr), np.asarray(p_kf),
                   g, qn, rn, np.asarray(lqr_poles), np.asarray(kf_poles))

@@ -14,10 +14,11 @@ from dataclasses import dataclass
 
 import control
 import numpy as np
-import scipy.linalg
+import scipy.optimize
 from scipy import special
 
-from xr3model.ridecontrol.plant import MEASUREMENTS, OUTPUTS, WAVE_INPUTS, Plant, Sea, design_frequencies, wave_inputs
+from xr3model.ridecontrol.plant import (MEASUREMENTS, OUTPUTS, PROBE, WAVE_INPUTS, Plant, Sea, design_frequencies,
+                                        wave_inputs)
 from xr3model.sea import spectra
 
 
@@ -32,21 +33,26 @@ class ControllerMatrices:
     k: np.ndarray
     l: np.ndarray
 
+    @property
+    def measurements(self) -> tuple:
+        """The measurements the controller reads: the gyro and the accelerometer, and the probe if a third."""
+        return MEASUREMENTS + (PROBE,) * (len(self.cy) - len(MEASUREMENTS))
+
     def statespace(self) -> control.StateSpace:
-        """y = (ω_gyro, z̈_accel) in, δ_c out: A_c = aa − ba k − l cy, B_c = l, C_c = −k."""
-        return control.ss(self.aa - self.ba @ self.k - self.l @ self.cy, self.l, -self.k, np.zeros((1, 2)),
-                          inputs=list(MEASUREMENTS), outputs=["delta_cmd"], name="lqg")
+        """y = (ω_gyro, z̈_accel[, probe]) in, δ_c out: A_c = aa − ba k − l cy, B_c = l, C_c = −k."""
+        return control.ss(self.aa - self.ba @ self.k - self.l @ self.cy, self.l, -self.k, np.zeros((1, len(self.cy))),
+                          inputs=list(self.measurements), outputs=["delta_cmd"], name="lqg")
 
 
 # --- closed loop, loop transfer and margins ----------------------------------------------------------------
 def closed_loop_matrices(plant: Plant, m: ControllerMatrices | None):
     """(A, B_wave, B_noise, C, D_wave) of the loop (``OUTPUTS``); ``m`` None: the open loop (δ_c = 0)."""
     if m is None:
-        return plant.a, plant.e, np.zeros((6, 2)), plant.c_out, plant.g_out
+        return plant.a, plant.e, np.zeros((6, len(plant.c_y))), plant.c_out, plant.g_out
     ac, bc, cc = m.aa - m.ba @ m.k - m.l @ m.cy, m.l, -m.k
     a = np.block([[plant.a, plant.b @ cc], [bc @ plant.c_y, ac]])
     bw = np.vstack([plant.e, bc @ plant.f_y])
-    bv = np.vstack([np.zeros((6, 2)), bc])
+    bv = np.vstack([np.zeros((6, bc.shape[1])), bc])
     c = np.hstack([plant.c_out, plant.d_out @ cc])
     return a, bw, bv, c, plant.g_out
 
@@ -54,8 +60,9 @@ def closed_loop_matrices(plant: Plant, m: ControllerMatrices | None):
 def closed_loop(plant: Plant, m: ControllerMatrices) -> control.StateSpace:
     """The closed loop: inputs the wave inputs and the sensor noises, outputs ``OUTPUTS``."""
     a, bw, bv, c, dw = closed_loop_matrices(plant, m)
-    return control.ss(a, np.hstack([bw, bv]), c, np.hstack([dw, np.zeros((len(OUTPUTS), 2))]),
-                      inputs=[*WAVE_INPUTS, "gyro_noise", "accel_noise"], outputs=list(OUTPUTS), name="ride_control")
+    return control.ss(a, np.hstack([bw, bv]), c, np.hstack([dw, np.zeros((len(OUTPUTS), bv.shape[1]))]),
+                      inputs=[*WAVE_INPUTS, *(f"{y}_noise" for y in plant.measurements)], outputs=list(OUTPUTS),
+                      name="ride_control")
 
 
 def loop_transfer(plant: Plant, m: ControllerMatrices) -> control.StateSpace:
@@ -70,31 +77,53 @@ def sensitivities(plant: Plant, m: ControllerMatrices):
     return control.feedback(control.ss([], [], [], 1.0), lt), control.feedback(lt, 1)
 
 
-#: |L(0)| below which the loop's steady state is its zero, not a phase crossover (a gain margin above 160 dB).
-#: The gyro and the accelerometer read a rate and an acceleration, so P(0) = 0 and L(0) = 0; python-control
-#: evaluates L(0) to its rounding error (1e-14 to 1e-12) and, where that comes out negative, reports ω = 0 as
-#: a phase crossover whose "gain margin" of 220–280 dB moves by 20 dB from one CPU to another.
-ZERO_LOOP = 1e-8
+#: Frequencies of the margin search, rad/s (a log grid; every crossing found on it is refined by root finding).
+MARGIN_GRID = (1e-2, 1e4, 4000)
 
 
-def margins(lt: control.StateSpace) -> dict:
-    """Gain, phase and delay margins of the loop ``lt`` from ``control.stability_margins`` (every crossing):
-    the smallest gain change either way (dB) over the phase crossovers (ω = 0 only where |L(0)| > ``ZERO_LOOP``), the
-    smallest |phase margin| (wrapped to ±180°), the smallest delay that reaches −1 at some gain crossover
-    (the lag Δφ = (∠L + 180°) mod 360° over ω), and the stability margin min |1 + L|."""
-    gm, pm, sm, wpc, wgc, wms = (np.atleast_1d(np.asarray(v, dtype=float))
-                                 for v in control.stability_margins(lt, returnall=True))
-    crossing = np.isfinite(gm) & (gm > 0) & ~((wpc == 0) & (gm >= 1 / ZERO_LOOP))
-    gm_db = np.abs(20 * np.log10(gm[crossing]))
-    crossings = wgc[np.isfinite(wgc) & (wgc > 0)]
-    phases = np.array([np.degrees(np.angle(complex(np.ravel(lt(1j * w))[0]))) for w in crossings])
-    lag = np.mod(phases + 180.0, 360.0)
-    pm_wrapped = np.abs(np.mod(pm + 180.0, 360.0) - 180.0) if pm.size else np.array([])
-    return dict(gain_margin_db=float(gm_db.min()) if gm_db.size else np.inf,
-                phase_margin_deg=float(pm_wrapped.min()) if pm_wrapped.size else np.inf,
-                delay_margin_s=float(np.min(np.radians(lag) / crossings)) if crossings.size else np.inf,
-                stability_margin=float(sm.min()) if sm.size else 1.0,
-                crossover_rad_s=float(crossings.max()) if crossings.size else 0.0)
+def margins_of(evaluate, omega_max: float = MARGIN_GRID[1]) -> dict:
+    """Gain, phase and delay margins and min |1 + L| of a loop whose frequency response is ``evaluate(ω)``
+    (L(jω), or L(e^{jωT}) with ``omega_max`` the Nyquist frequency), found on a log grid and refined by
+    ``scipy.optimize.brentq`` at every crossing: the gain margin is the smallest |20 log10 |L|| over the phase
+    crossovers (∠L = ±180°, Im L = 0 with Re L < 0), the phase margin the smallest |∠L + 180°| (wrapped to
+    ±180°) over the gain crossovers (|L| = 1), the delay margin the smallest lag (∠L + 180°) mod 360° over ω
+    there, and the stability margin min |1 + L| (refined by ``minimize_scalar``).
+
+    Found from the frequency response, not from ``control.stability_margins``, which forms the loop's
+    transfer-function polynomials: at the design model's order (40 states and more) they overflow, and on the
+    discrete loops they gave spurious crossovers."""
+    lo, hi, n = MARGIN_GRID
+    w = np.geomspace(lo, min(hi, omega_max * (1 - 1e-9)), n)
+    l = evaluate(w)
+    one = lambda x: float(np.abs(evaluate(np.array([x]))[0])) - 1.0
+    imag = lambda x: float(evaluate(np.array([x]))[0].imag)
+    gm, pm, delay, wgc = [], [], [], []
+    mag = np.abs(l) - 1.0
+    for i in np.flatnonzero(np.sign(mag[:-1]) * np.sign(mag[1:]) < 0):
+        wc = scipy.optimize.brentq(one, w[i], w[i + 1], xtol=1e-12, rtol=1e-12)
+        lag = np.mod(np.degrees(np.angle(evaluate(np.array([wc]))[0])) + 180.0, 360.0)   # ∠L + 180° in [0, 360)
+        pm.append(min(lag, 360.0 - lag))
+        delay.append(np.radians(lag) / wc)
+        wgc.append(wc)
+    im = l.imag
+    for i in np.flatnonzero((np.sign(im[:-1]) * np.sign(im[1:]) < 0) & (l.real[:-1] < 0) & (l.real[1:] < 0)):
+        wp = scipy.optimize.brentq(imag, w[i], w[i + 1], xtol=1e-12, rtol=1e-12)
+        gm.append(abs(20 * np.log10(abs(evaluate(np.array([wp]))[0]))))
+    ret = np.abs(1 + l)
+    j = int(np.argmin(ret))
+    best = scipy.optimize.minimize_scalar(lambda x: float(np.abs(1 + evaluate(np.array([x]))[0])),
+                                          bounds=(w[max(j - 1, 0)], w[min(j + 1, n - 1)]), method="bounded")
+    return dict(gain_margin_db=min(gm) if gm else np.inf, phase_margin_deg=min(pm) if pm else np.inf,
+                delay_margin_s=min(delay) if delay else np.inf, stability_margin=float(min(best.fun, ret[j])),
+                crossover_rad_s=max(wgc) if wgc else 0.0)
+
+
+def margins(plant: Plant, m: ControllerMatrices) -> dict:
+    """:func:`margins_of` the continuous loop at the fin command (:func:`loop_frequency_response`), and its balanced
+    disk margin (``control.disk_margins``, skew 0: the gain and phase change, together, that the loop bears)."""
+    out = margins_of(lambda w: loop_frequency_response(plant, m, w))
+    _, dgm, dpm = control.disk_margins(loop_transfer(plant, m), np.geomspace(*MARGIN_GRID[:2], 600), skew=0.0)
+    return dict(out, disk_gain_margin_db=float(20 * np.log10(dgm)), disk_phase_margin_deg=float(dpm))
 
 
 def resolvent_product(a, b, c, s):
@@ -126,7 +155,8 @@ def responses(plant: Plant, m: ControllerMatrices | None, omega_e, f, eta_bow) -
 def noise_variance(plant: Plant, m: ControllerMatrices, rn: np.ndarray) -> np.ndarray:
     """Variance of each of ``OUTPUTS`` driven by the sensor noises of intensity ``rn`` (closed loop)."""
     a, _, bv, c, _ = closed_loop_matrices(plant, m)
-    x = scipy.linalg.solve_continuous_lyapunov(a, -bv @ rn @ bv.T)
+    q = bv @ rn @ bv.T
+    x = control.lyap(a, (q + q.T) / 2)                                           # A X + X Aᵀ + Q = 0
     return np.einsum("ij,jk,ik->i", c, x, c)
 
 

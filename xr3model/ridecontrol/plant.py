@@ -10,11 +10,13 @@ the LQR would ask for any bandwidth it liked.  The passive fin at δ = 0 is the 
 
 The measurements (``MEASUREMENTS``) are a pitch-rate gyro and a vertical accelerometer at the C.G. (their
 noise is :class:`~xr3model.ridecontrol.estimator.Sensors`), both reading zero at trim, so the controller
-needs no trim; the accelerometer feels the wave's heave force directly.
+needs no trim; the accelerometer feels the wave's heave force directly.  Optionally a wave-height probe
+``probe_ahead_ft`` ahead of the bow reads the wave's elevation there (``PROBE``; a motion-compensated probe:
+its own heave and pitch taken out, as the probe systems of ship trials do).
 
-The wave enters as the forcing of each state derivative (``WAVE_INPUTS``, ``forcing.state_forcing`` per unit
-wave amplitude, :func:`wave_inputs`) in a :class:`Sea`; the design sea is the ch. VI.C.2 trial's
-(:data:`TRIAL_SEA`: JONSWAP, H_s 0.375 ft — waves of 3 to 6 in —, peak near 2.2 rad/s, ahead), the one
+The wave enters as the forcing of each state derivative and the elevation at the probe's station
+(``WAVE_INPUTS``, ``forcing.state_forcing`` per unit wave amplitude, :func:`wave_inputs`) in a :class:`Sea`; the
+design sea is the ch. VI.C.2 trial's (:data:`TRIAL_SEA`: JONSWAP, H_s 0.375 ft — waves of 3 to 6 in —, peak near 2.2 rad/s, ahead), the one
 declaration of that sea the chapters take theirs from.
 """
 
@@ -39,8 +41,11 @@ MEASUREMENTS = ("omega_gyro", "z2dot_accel")
 #: Outputs of the plant and of the closed loop (deviations from trim; z and accelerations positive down).
 OUTPUTS = ("pitch_acceleration", "pitch_rate", "pitch", "heave", "heave_acceleration", "deflection",
            "deflection_rate", "bow_immersion")
-#: Wave inputs: the forcing of each state derivative (per unit wave amplitude in the statistics).
-WAVE_INPUTS = tuple(f"wave_{s}" for s in forces.STATE)
+#: The bow probe's signal, a measurement after ``MEASUREMENTS`` when a probe is fitted.
+PROBE = "probe_elevation"
+#: Wave inputs: the forcing of each state derivative and the elevation at the probe's station (per unit wave
+#: amplitude in the statistics).
+WAVE_INPUTS = tuple(f"wave_{s}" for s in forces.STATE) + ("wave_elevation_probe",)
 
 
 @dataclass(frozen=True)
@@ -92,10 +97,12 @@ def design_frequencies(sea: Sea, n: int = 1500) -> np.ndarray:
 @dataclass(frozen=True)
 class Plant:
     """The actuated linear plant at one operating point: ẋ = a x + b δ_c + e f_wave on ``STATE``;
-    measurements c_y x + f_y f_wave; outputs (``OUTPUTS``) c_out x + d_out δ_c + g_out f_wave."""
+    measurements (:attr:`measurements`) c_y x + f_y f_wave; outputs (``OUTPUTS``) c_out x + d_out δ_c + g_out f_wave;
+    f_wave on ``WAVE_INPUTS``.  ``probe_ahead_ft`` None: no probe (its wave input is then the bow's elevation)."""
 
     model: LinearModel
     tau_s: float
+    probe_ahead_ft: float | None
     a: np.ndarray
     b: np.ndarray
     e: np.ndarray
@@ -109,21 +116,35 @@ class Plant:
     def params(self) -> CraftParams:
         return self.model.op.params
 
+    @property
+    def measurements(self) -> tuple:
+        return MEASUREMENTS + ((PROBE,) if self.probe_ahead_ft is not None else ())
+
+    @property
+    def probe_station_ft(self) -> float:
+        """The probe's station ahead of the C.G. reference: L/2 + its distance ahead of the bow."""
+        return self.params.length_ft / 2 + (self.probe_ahead_ft or 0.0)
+
     def statespace(self) -> control.StateSpace:
         """Inputs (δ_c, the wave inputs), outputs (measurements, ``OUTPUTS``)."""
         c = np.vstack([self.c_y, self.c_out])
-        d = np.vstack([np.hstack([np.zeros((2, 1)), self.f_y]), np.hstack([self.d_out, self.g_out])])
+        ny = len(self.c_y)
+        d = np.vstack([np.hstack([np.zeros((ny, 1)), self.f_y]), np.hstack([self.d_out, self.g_out])])
         return control.ss(self.a, np.hstack([self.b, self.e]), c, d, inputs=["delta_cmd", *WAVE_INPUTS],
-                          outputs=[*MEASUREMENTS, *OUTPUTS], states=list(STATE), name="xr3_fin")
+                          outputs=[*self.measurements, *OUTPUTS], states=list(STATE), name="xr3_fin")
 
     def sensors(self) -> control.StateSpace:
         """δ_c to the measurements (the plant the controller sees)."""
-        return control.ss(self.a, self.b, self.c_y, np.zeros((2, 1)), inputs=["delta_cmd"], outputs=list(MEASUREMENTS),
-                          states=list(STATE))
+        return control.ss(self.a, self.b, self.c_y, np.zeros((len(self.c_y), 1)), inputs=["delta_cmd"],
+                          outputs=list(self.measurements), states=list(STATE))
 
 
-def actuated_plant(p: CraftParams, actuator: Actuator = Actuator(), lm: LinearModel | None = None) -> Plant:
-    """The plant of the module docstring at ``p`` (trimmed and linearised unless ``lm`` is given)."""
+def actuated_plant(p: CraftParams, actuator: Actuator = Actuator(), lm: LinearModel | None = None,
+                   probe_ahead_ft: float | None = None) -> Plant:
+    """The plant of the module docstring at ``p`` (trimmed and linearised unless ``lm`` is given), with a wave
+    probe ``probe_ahead_ft`` ahead of the bow unless None."""
+    if probe_ahead_ft is not None and not (np.isfinite(probe_ahead_ft) and probe_ahead_ft >= 0):
+        raise ValueError(f"probe_ahead_ft={probe_ahead_ft!r} must be >= 0 ft (ahead of the bow)")
     lm = lm or linearize(trim(p))
     tau = actuator.time_constant_s
     if not tau > 0:
@@ -132,23 +153,33 @@ def actuated_plant(p: CraftParams, actuator: Actuator = Actuator(), lm: LinearMo
     a[:5, :5], a[:5, 5], a[5, 5] = lm.a, lm.b_actuated[:, 2], -1 / tau
     b = np.zeros((6, 1))
     b[5, 0] = 1 / tau
-    e = np.vstack([np.eye(5), np.zeros((1, 5))])
+    nw = len(WAVE_INPUTS)
+    e = np.vstack([np.eye(5, nw), np.zeros((1, nw))])
     c_y = np.vstack([np.eye(6)[3], a[1]])
-    f_y = np.vstack([np.zeros(5), np.eye(5)[1]])
+    f_y = np.vstack([np.zeros(nw), np.eye(nw)[1]])
+    if probe_ahead_ft is not None:
+        c_y, f_y = np.vstack([c_y, np.zeros(6)]), np.vstack([f_y, np.eye(nw)[5]])
     fwd, _ = forces.arms(p)
     i = np.eye(6)
     c_out = np.vstack([a[3], i[3], i[2], i[0], a[1], i[5], -i[5] / tau, i[0] - fwd * i[2]])
     d_out = np.zeros((len(OUTPUTS), 1))
     d_out[OUTPUTS.index("deflection_rate"), 0] = 1 / tau
-    g_out = np.zeros((len(OUTPUTS), 5))
+    g_out = np.zeros((len(OUTPUTS), nw))
     g_out[OUTPUTS.index("pitch_acceleration"), 3] = g_out[OUTPUTS.index("heave_acceleration"), 1] = 1.0
-    return Plant(lm, tau, a, b, e, c_y, f_y, c_out, d_out, g_out)
+    return Plant(lm, tau, probe_ahead_ft, a, b, e, c_y, f_y, c_out, d_out, g_out)
 
 
 def wave_inputs(plant: Plant, omega_i, sea: Sea, wave_forcing: str = "seals", hull_wavenumber: str = "projected"):
-    """(ω_e, state forcing (F, 5), bow-seal wave (F,)) per unit wave amplitude at the incident frequencies."""
+    """(ω_e, wave inputs (F, ``WAVE_INPUTS``): the state forcing and the elevation at the probe's station, bow-seal
+    wave (F,)) per unit wave amplitude at the incident frequencies."""
     p = plant.params
     wi = np.asarray(omega_i, dtype=float)
     we = waves.encounter_frequency(p, wi, p.speed_kts, sea.heading_deg)
     kx = waves.hull_wavenumber_of(p, wi, sea.heading_deg, hull_wavenumber)
-    return we, forcing.state_forcing(plant.model, kx, wave_forcing, omega_i=wi), forcing.bow_elevation(p, kx)
+    f = forcing.state_forcing(plant.model, kx, wave_forcing, omega_i=wi)
+    return we, np.hstack([f, probe_elevation(plant, kx)[:, None]]), forcing.bow_elevation(p, kx)
+
+
+def probe_elevation(plant: Plant, kx):
+    """The wave's elevation at the probe's station per unit wave amplitude, e^{j k_x x_p} (V-9)."""
+    return np.exp(1j * np.asarray(kx) * plant.probe_station_ft)

@@ -17,7 +17,7 @@ from xr3model.model.trim import trim
 from xr3model.params import CraftParams
 from xr3model.ridecontrol.digital import DigitalController
 from xr3model.ridecontrol.estimator import Sensors
-from xr3model.ridecontrol.plant import Actuator, actuated_plant
+from xr3model.ridecontrol.plant import Actuator, actuated_plant, probe_elevation
 from xr3model.sea import seaway
 from xr3model.timedomain import irregular_runs
 from xr3model.timedomain.fixed_step import rk4_step
@@ -55,8 +55,8 @@ def closed_loop_runs(p: CraftParams, c: DigitalController, seas, *, actuator: Ac
     ``seas`` (the same realisation for all four runs of a sea), integrated together by RK4
     (``fixed_step.rk4_step``) at the controller's sample period.
 
-    The controller samples the gyro and the accelerometer (with white noise of the sensors' intensity,
-    variance n²/(2 dt) per sample) at each step, updates its estimator (fed the command the fin was
+    The controller samples the gyro and the accelerometer, and the bow probe if ``sensors`` has one (with white
+    noise of the sensors' intensity, variance n²/(2 dt) per sample) at each step, updates its estimator (fed the command the fin was
     actually given) and holds δ_c over the step; the servo moves the fin toward the command
     clipped to ±``deflection_limit``, at no more than ``rate_limit``.  The linear runs see the same sea
     through ``forcing.state_forcing`` and the same controller without the limits.  A non-linear run counts
@@ -69,7 +69,7 @@ def closed_loop_runs(p: CraftParams, c: DigitalController, seas, *, actuator: Ac
     dt_s = c.dt_s
     op = trim(p)
     lm = linearize(op)
-    plant = actuated_plant(p, actuator, lm)
+    plant = actuated_plant(p, actuator, lm, sensors.probe_ahead_ft)
     rn = sensors.intensities()
     nseas = len(seas)
     runs = 2 * nseas                                    # (open, closed) per sea, non-linear
@@ -85,8 +85,10 @@ def closed_loop_runs(p: CraftParams, c: DigitalController, seas, *, actuator: Ac
 
     # the linear model's forcing, at the RK4 stage times (every half step), from the same components
     half = dt_s / 2
-    coeff = forcing.state_forcing(lm, sea.kx(p), wave_forcing, omega_i=sea.omega_i)                      # (C, 5)
-    f_lin = seaway.component_series(sea, p, coeff, half * np.arange(2 * n_steps + 1))   # (T2, 5, runs)
+    coeff = np.hstack([forcing.state_forcing(lm, sea.kx(p), wave_forcing, omega_i=sea.omega_i),
+                       probe_elevation(plant, sea.kx(p))[:, None]])                      # (C, 6): + the probe's wave
+    f_lin = seaway.component_series(sea, p, coeff, half * np.arange(2 * n_steps + 1))   # (T2, 6, runs)
+    ny = len(plant.c_y)
     eta_bow_lin = seaway.component_series(sea, p, forcing.bow_elevation(p, sea.kx(p)), dt_s * np.arange(n_steps + 1))
 
     x = np.repeat(op.state[:, None], runs, axis=1)      # non-linear: (z, ż, θ, ω, M_b) absolute
@@ -116,21 +118,22 @@ def closed_loop_runs(p: CraftParams, c: DigitalController, seas, *, actuator: Ac
 
         def rhs_lin(t, xx, cmd):
             dx = a6 @ xx + plant.b @ cmd[None, :]
-            dx[:5] += f_lin[int(round(t / half))]
+            dx[:5] += f_lin[int(round(t / half)), :5]
             return dx
 
         for k in range(k0, k0 + steps):
             t = k * dt_s
             state = np.vstack([x, delta[None, :]])
             k1 = rhs(t, state, np.zeros(runs))              # the plant's derivative at the sample (z̈ for the sensor)
-            noise = noise_sd[:, None] * rng.standard_normal((2, runs))
-            y = np.vstack([x[3] - op.state[3], k1[1]]) + noise
+            noise = noise_sd[:, None] * rng.standard_normal((ny, runs))
+            probe = f_lin[2 * k, 5:6] if ny > 2 else np.zeros((0, runs))    # the wave at the probe, both models
+            y = np.vstack([x[3] - op.state[3], k1[1], probe]) + noise
             raw = np.where(closed, -(gain @ xh)[0], 0.0)
             cmd = np.clip(raw, -lim, lim)
             k1[5] = servo(cmd, delta)                       # ... and the servo's rate toward the command
             new = rk4_step(partial(rhs, cmd=cmd), t, state, dt_s, k1)
             # the linear twin: same sea, same noise, no limits
-            yl = np.vstack([xl[3], a6[1] @ xl + f_lin[2 * k, 1]]) + noise
+            yl = np.vstack([xl[3], a6[1] @ xl + f_lin[2 * k, 1], probe]) + noise
             cmdl = np.where(closed, -(gain @ xhl)[0], 0.0)
             l1 = rhs_lin(t, xl, cmdl)
             new_l = rk4_step(partial(rhs_lin, cmd=cmdl), t, xl, dt_s, l1)

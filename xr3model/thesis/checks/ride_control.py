@@ -13,19 +13,25 @@ ORDER_OF_MAGNITUDE = 0.10
 
 
 def pitch_acceleration_ratio(ds, reading, sea=None):
-    """Closed/open RMS pitch acceleration: the largest over the design speeds at sea ``sea``, or the smallest
-    over every speed and sea when ``sea`` is None."""
-    r = ds.ratio_pitch_acceleration
+    """Closed/open RMS pitch acceleration with the project's sensors: the largest over the verdict speeds in the design
+    sea (``sea`` 0: each speed's own design), or the smallest over every speed and sea of the scheduled controller
+    (``sea`` None); the detail gives the mean-square ratio and the other sensor sets beside it."""
     if sea is None:
+        r = ds.ratio_pitch_acceleration
         v = float(r.min())
         at = r.where(r == r.min(), drop=True)
+        best = ds.sensor_ratio_amplitude.min("verdict_speed_kts")
+        others = ", ".join(f"{n} {float(best.sel(sensor_set=n)):.3f}" for n in best.sensor_set.values if n != "project")
         return Result(v, v < ORDER_OF_MAGNITUDE, f"smallest closed/open ratio {v:.3f} at {float(at.speed_kts[0]):g} kt, "
-                                                 f"H_s {float(ds.sea_state_hs_ft.sel(sea_state=at.sea_state[0])):g} ft")
-    lo, hi = float(ds.design_speed_kts.min()), float(ds.design_speed_kts.max())
-    x = r.sel(sea_state=sea).sel(speed_kts=slice(lo, hi))
+                                                 f"H_s {float(ds.sea_state_hs_ft.sel(sea_state=at.sea_state[0])):g} ft "
+                                                 f"(the other sensor sets' best in the design sea: {others})")
+    x = ds.sensor_ratio_amplitude.sel(sensor_set="project")
+    ms = ds.sensor_ratio_mean_square.sel(sensor_set="project")
     v = float(x.max())
-    return Result(v, v < ORDER_OF_MAGNITUDE, f"closed/open from {float(x.min()):.3f} to {v:.3f} over {lo:g} to {hi:g} kts "
-                                             f"at the design sea (H_s {float(ds.sea_state_hs_ft.sel(sea_state=sea)):g} ft)")
+    speeds = ", ".join(f"{float(s):g}" for s in x.verdict_speed_kts.values)
+    return Result(v, v < ORDER_OF_MAGNITUDE, f"closed/open RMS from {float(x.min()):.3f} to {v:.3f} at {speeds} kts in "
+                                             f"the design sea (H_s {float(ds.sea_state_hs_ft.sel(sea_state=sea)):g} ft); "
+                                             f"as mean squares {float(ms.min()):.3f} to {float(ms.max()):.3f}")
 
 
 def not_severe(ds, reading):
@@ -52,8 +58,10 @@ RIDE = statements.RIDE_CONTROL
 CHECKS = (
     Check("ride.pitch_acceleration_ratio_trial", RIDE["pitch_acceleration_ratio"], STUDY,
           partial(pitch_acceleration_ratio, sea=0),
-          criterion="closed/open RMS pitch acceleration < 0.10 at every design speed in the design (trial) sea",
-          note="our design (weights, sensors, servo of the chapter's settings); ref [9] is not available"),
+          criterion="closed/open RMS pitch acceleration < 0.10 at every verdict speed in the design (trial) sea, the "
+                    "project's gyro and accelerometer",
+          note="our design (weights, sensors, servo of the chapter's settings); ref [9] is not available, and the "
+               "thesis does not say amplitude or power: the mean-square ratio is in the detail"),
     Check("ride.pitch_acceleration_ratio_best", RIDE["pitch_acceleration_ratio"], STUDY, pitch_acceleration_ratio,
           criterion="closed/open RMS pitch acceleration < 0.10 at some speed and sea"),
     Check("ride.not_severe", RIDE["not_severe"], STUDY, not_severe,
