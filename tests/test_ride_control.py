@@ -14,7 +14,7 @@ from xr3model.model import forces
 from xr3model.ridecontrol.plant import MEASUREMENTS, OUTPUTS, TRIAL_SEA, WAVE_INPUTS, wave_inputs
 from xr3model.ridecontrol.design import Weights, design
 from xr3model.ridecontrol.estimator import Sensors
-from xr3model.ridecontrol.performance import (closed_loop_matrices, loop_frequency_response, margins, sensitivities,
+from xr3model.ridecontrol.performance import (closed_loop_matrices, loop_response, margins, sensitivities,
                                               statistics)
 from xr3model.ridecontrol.digital import (digital_from, digital_margins, discretize, sampled_pole_radius,
                                           sampled_variances)
@@ -265,7 +265,7 @@ def test_margins_against_the_loop_transfer_function_by_hand(designs, speed):
     ac = m.aa - m.ba @ m.k - m.l @ m.cy
     c_ = np.linalg.solve(1j * w[:, None, None] * np.eye(len(ac)) - ac, np.broadcast_to(m.l, (len(w),) + m.l.shape))
     lw = -((-m.k) @ c_ @ pj)[:, 0, 0]
-    assert np.allclose(lw[::1000], loop_frequency_response(d.plant, m, w[::1000]), rtol=1e-9)
+    assert np.allclose(lw[::1000], loop_response(d.plant, m)(w[::1000]), rtol=1e-9)
     mag, phase = np.abs(lw), np.degrees(np.unwrap(np.angle(lw)))
     wgc = _crossings(w, np.log(mag))
     pm = [abs(((np.interp(np.log(x), np.log(w), phase) + 180.0) % 360.0 + 180.0) % 360.0 - 180.0) for x in wgc]
@@ -328,7 +328,7 @@ def test_sensitivities_are_those_of_the_loop(designs):
     w = np.geomspace(0.1, 500.0, 50)
     sj = np.array([complex(np.ravel(s(1j * x))[0]) for x in w])
     tj = np.array([complex(np.ravel(t(1j * x))[0]) for x in w])
-    lj = loop_frequency_response(d.plant, d.matrices, w)
+    lj = loop_response(d.plant, d.matrices)(w)
     assert np.allclose(sj, 1 / (1 + lj), rtol=1e-8)
     assert np.allclose(tj, lj / (1 + lj), rtol=1e-8)
 

@@ -17,7 +17,7 @@ import numpy as np
 import scipy.linalg
 
 from xr3model.ridecontrol.design import Design
-from xr3model.ridecontrol.performance import margins_of, resolvent_product
+from xr3model.ridecontrol.performance import margins_of, resolvent
 from xr3model.ridecontrol.plant import MEASUREMENTS, PROBE, Plant
 from xr3model.ridecontrol.wave_model import WaveModel
 
@@ -90,13 +90,15 @@ def digital_loop(plant: Plant, c: DigitalController, held=None) -> control.State
     return -(c.statespace() * p_d)
 
 
-def digital_loop_frequency_response(plant: Plant, c: DigitalController, omega, held=None) -> np.ndarray:
-    """L(e^{jωT}) of :func:`digital_loop`, evaluated directly (F,)."""
+def digital_loop_response(plant: Plant, c: DigitalController, held=None):
+    """ω ↦ L(e^{jωT}) of :func:`digital_loop`, evaluated directly (F,)."""
     ad, bd = held or zoh(plant.a, plant.b, c.dt_s)
-    z = np.exp(1j * np.asarray(omega, dtype=float) * c.dt_s)
-    pz = resolvent_product(ad, bd, plant.c_y, z)
-    cz = resolvent_product(c.f - c.gu @ c.k, c.gy, -c.k, z)
-    return -(cz @ pz)[:, 0, 0]
+    p_of, c_of = resolvent(ad, bd, plant.c_y), resolvent(c.f - c.gu @ c.k, c.gy, -c.k)
+
+    def at(omega):
+        z = np.exp(1j * np.asarray(omega, dtype=float) * c.dt_s)
+        return -(c_of(z) @ p_of(z))[:, 0, 0]
+    return at
 
 
 def sampled_pole_radius(plant: Plant, c: DigitalController, held=None) -> float:
@@ -109,8 +111,7 @@ def sampled_pole_radius(plant: Plant, c: DigitalController, held=None) -> float:
 
 def digital_margins(plant: Plant, c: DigitalController, held=None) -> dict:
     """``performance.margins_of`` the sampled-data loop :func:`digital_loop` up to the Nyquist frequency."""
-    held = held or zoh(plant.a, plant.b, c.dt_s)
-    return margins_of(lambda w: digital_loop_frequency_response(plant, c, w, held), omega_max=np.pi / c.dt_s)
+    return margins_of(digital_loop_response(plant, c, held), omega_max=np.pi / c.dt_s)
 
 
 def sampled_variances(plant: Plant, wave: WaveModel, c: DigitalController | None, rn: np.ndarray) -> np.ndarray:

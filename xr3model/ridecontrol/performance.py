@@ -119,26 +119,43 @@ def margins_of(evaluate, omega_max: float = MARGIN_GRID[1]) -> dict:
 
 
 def margins(plant: Plant, m: ControllerMatrices) -> dict:
-    """:func:`margins_of` the continuous loop at the fin command (:func:`loop_frequency_response`), and its balanced
+    """:func:`margins_of` the continuous loop at the fin command (:func:`loop_response`), and its balanced
     disk margin (``control.disk_margins``, skew 0: the gain and phase change, together, that the loop bears)."""
-    out = margins_of(lambda w: loop_frequency_response(plant, m, w))
+    out = margins_of(loop_response(plant, m))
     _, dgm, dpm = control.disk_margins(loop_transfer(plant, m), np.geomspace(*MARGIN_GRID[:2], 600), skew=0.0)
     return dict(out, disk_gain_margin_db=float(20 * np.log10(dgm)), disk_phase_margin_deg=float(dpm))
 
 
-def resolvent_product(a, b, c, s):
-    """c (s I − a)⁻¹ b at each complex s, (F,) + c.shape[:1] + b.shape[1:], by batched solves."""
-    x = np.linalg.solve(np.asarray(s)[:, None, None] * np.eye(len(a)) - a, np.broadcast_to(b, (len(s),) + b.shape))
-    return c @ x
+#: Largest condition number of an eigenvector basis :func:`resolvent` uses (beyond it, batched solves).
+MODAL_CONDITION = 1e6
 
 
-def loop_frequency_response(plant: Plant, m: ControllerMatrices, omega) -> np.ndarray:
-    """L(jω) = −C(jω) P(jω) of :func:`loop_transfer`, evaluated directly (F,)."""
-    s = 1j * np.asarray(omega, dtype=float)
-    pj = resolvent_product(plant.a, plant.b, plant.c_y, s)                      # (F, 2, 1)
-    ac = m.aa - m.ba @ m.k - m.l @ m.cy
-    cj = resolvent_product(ac, m.l, -m.k, s)                                     # (F, 1, 2)
-    return -(cj @ pj)[:, 0, 0]
+def resolvent(a, b, c):
+    """s ↦ c (s I − a)⁻¹ b at each complex s, (F,) + c.shape[:1] + b.shape[1:]: by the eigenvectors of ``a``, computed
+    once, Σ (c v_i)(w_iᵀ b)/(s − λ_i) — the margin searches evaluate a loop a thousand times, one frequency at a
+    time — or by batched solves where the eigenvector basis is ill-conditioned (above ``MODAL_CONDITION``)."""
+    lam, v = np.linalg.eig(a)
+    if np.linalg.cond(v) < MODAL_CONDITION:
+        cv, wb = c @ v, np.linalg.solve(v, b)
+
+        def modal(s):
+            return (cv[None] * (1.0 / (np.asarray(s)[:, None] - lam[None]))[:, None, :]) @ wb
+        return modal
+
+    def solved(s):
+        x = np.linalg.solve(np.asarray(s)[:, None, None] * np.eye(len(a)) - a, np.broadcast_to(b, (len(s),) + b.shape))
+        return c @ x
+    return solved
+
+
+def loop_response(plant: Plant, m: ControllerMatrices):
+    """ω ↦ L(jω) = −C(jω) P(jω) of :func:`loop_transfer`, evaluated directly (F,)."""
+    p_of, c_of = resolvent(plant.a, plant.b, plant.c_y), resolvent(m.aa - m.ba @ m.k - m.l @ m.cy, m.l, -m.k)
+
+    def at(omega):
+        s = 1j * np.asarray(omega, dtype=float)
+        return -(c_of(s) @ p_of(s))[:, 0, 0]
+    return at
 
 
 # --- frequency responses and statistics ----------------------------------------------------------------------

@@ -53,7 +53,7 @@ from xr3model.ridecontrol.estimator import Sensors
 from xr3model.ridecontrol.performance import (
     closed_loop_matrices,
     gaussian_exceedance,
-    loop_frequency_response,
+    loop_response,
     margins,
     noise_variance,
     responses,
@@ -282,7 +282,7 @@ def _designs(p: CraftParams, s: Settings, sched: Schedule) -> xr.Dataset:
         bode_a.append([y[:, OUTPUTS.index("pitch_acceleration")] for y in ys])
         bode_t.append([y[:, OUTPUTS.index("pitch")] / k for y in ys])
         bode_we.append(we)
-        lt = loop_frequency_response(d.plant, d.matrices, w_loop)
+        lt = loop_response(d.plant, d.matrices)(w_loop)
         loop.append(lt); sens.append(1 / (1 + lt)); comp.append(lt / (1 + lt))
     out["bode_pitch_acceleration"] = (("design_speed_kts", "loop", "omega_i"), np.array(bode_a))
     out["bode_pitch"] = (("design_speed_kts", "loop", "omega_i"), np.array(bode_t))
@@ -390,7 +390,7 @@ def _frozen(p: CraftParams, s: Settings, sched: Schedule) -> xr.Dataset:
         rows["cl_max_real"][i] = np.linalg.eigvals(a_cl).real.max()
         for key, val in margins(plant, m).items():
             rows[key][i] = val
-        l_w = loop_frequency_response(plant, m, w_loop)
+        l_w = loop_response(plant, m)(w_loop)
         rows["sensitivity_peak_db"][i] = 20 * np.log10(np.abs(1 / (1 + l_w)).max())
         rows["comp_sensitivity_peak_db"][i] = 20 * np.log10(np.abs(l_w / (1 + l_w)).max())
         c = sched.digital_at(v, s.nl_dt_s)
