@@ -16,7 +16,7 @@ from xr3model.ridecontrol.design import Weights, design
 from xr3model.ridecontrol.estimator import Sensors
 from xr3model.ridecontrol.performance import (closed_loop_matrices, loop_response, margins, sensitivities,
                                               statistics)
-from xr3model.ridecontrol.digital import (digital_from, digital_margins, discretize, sampled_pole_radius,
+from xr3model.ridecontrol.digital import (digital_from, digital_loop, digital_margins, discretize, sampled_pole_radius,
                                           sampled_variances)
 from xr3model.ridecontrol.runs import closed_loop_runs
 from xr3model.ridecontrol.schedule import schedule
@@ -318,8 +318,12 @@ def _gain_margin_by_eigenvalues(d, dt=None):
 def test_gain_margins_against_the_closed_loop_eigenvalues(designs, speed):
     d = designs[speed]
     assert _gain_margin_by_eigenvalues(d) == pytest.approx(margins(d.plant, d.matrices)["gain_margin_db"], abs=0.05)
-    dig = digital_margins(d.plant, digital_from(*discretize(d, 0.02), 0.02))
+    c = digital_from(*discretize(d, 0.02), 0.02)
+    dig = digital_margins(d.plant, c)
     assert _gain_margin_by_eigenvalues(d, 0.02) == pytest.approx(dig["gain_margin_db"], abs=0.05)
+    # the sampled loop's min |1 + L| against python-control's disk margin (skew 1) of the discrete loop up to Nyquist
+    dm, _, _ = control.disk_margins(digital_loop(d.plant, c), np.geomspace(0.01, np.pi / 0.02 * 0.999, 4000), skew=1.0)
+    assert float(dm) == pytest.approx(dig["stability_margin"], rel=2e-3)
 
 
 def test_sensitivities_are_those_of_the_loop(designs):
