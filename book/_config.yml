@@ -4,6 +4,14 @@ title: "The XR-3 study book"
 author: "the xr3model project"
 copyright: "2026"
 only_build_toc_files: true
+# Never read a run's scratch copy of a chapter, `chapters/.<study>.<pid>.<random>.partial.ipynb` while it is being
+# copied (xr3model.pipeline.runner._publish renames it into place at once), nor any other hidden file (a failure
+# marker `.<study>.failed`, a write check `.xr3-write-check-*`): a build starting during another run's final copy
+# would read a half-written notebook and fail, even outside the table of contents.
+exclude_patterns:
+  - "**.partial.ipynb"
+  - ".*"
+  - "**/.*"
 
 execute:
   execute_notebooks: "off"

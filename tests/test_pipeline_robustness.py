@@ -6,6 +6,7 @@ by hand.
 The Ctrl-C tests send SIGINT to the process group of a real ``xr3`` process (as a terminal does) and measure the
 time to exit, the line it prints and what it leaves: files, kernel sockets and processes."""
 
+import math
 import os
 import shutil
 import signal
@@ -16,6 +17,7 @@ import time
 from pathlib import Path
 
 import nbformat
+import numpy as np
 import pytest
 
 from xr3model.pipeline import cli, runner, sweeps
@@ -473,6 +475,38 @@ def test_the_book_sweeps_away_a_killed_runs_scratch_notebook(tmp_path, monkeypat
     assert not debris.exists()
 
 
+
+def test_the_book_build_never_reads_a_scratch_notebook(tmp_path, monkeypatch):
+    """A build starting while another run copies its executed notebook beside the chapter (under the name the runner
+    gives it, renamed into place at once) must not read it half-written: ``book/_config.yml`` excludes that name and
+    every hidden file, and no chapter or page of the table of contents.  Before, only jupyter-book's default
+    exclusions applied, and the half-copied ``.<study>.<pid>.<random>.partial.ipynb`` failed the build."""
+    import yaml
+    from jupyter_book.config import get_final_config
+    from sphinx.util.matching import Matcher
+    names = []
+
+    class Copied(Exception):
+        pass
+
+    def copy(src, dst):
+        names.append(Path(dst))
+        raise Copied
+    monkeypatch.setattr(runner.shutil, "copyfile", copy)
+    (tmp_path / "chapters").mkdir()
+    with pytest.raises(Copied):
+        runner._publish(str(tmp_path / "scratch.ipynb"), tmp_path / "chapters" / "trim_table.ipynb")
+    assert names and names[0].parent == tmp_path / "chapters" and not names[0].exists()     # the runner's own name
+    config, _ = get_final_config(user_yaml=yaml.safe_load((ROOT / "book" / "_config.yml").read_text()),
+                                 cli_config={"latex_individualpages": False}, sourcedir=ROOT / "book")
+    excluded = Matcher(config["exclude_patterns"])
+    assert excluded(f"chapters/{names[0].name}"), (names[0].name, config["exclude_patterns"])
+    assert excluded("chapters/.trim_table.failed")
+    pages = [str(p.relative_to(ROOT / "book")) for p in (ROOT / "book").glob("*.md")]
+    pages += [f"chapters/{s}.ipynb" for s in registry.ORDER]
+    assert not [p for p in pages if excluded(p)]
+
+
 # --- item 8: what cannot fit is refused before it starts; workers capped at the cores ---------------------------
 def test_a_sweep_grid_too_big_is_refused_at_once(tmp_path, capsys):
     """``xr3 sweep time_validation -p speed_kts 1:2:100000000``: before, it grew to 4 GB of Python floats, with no
@@ -515,6 +549,83 @@ def test_running_out_of_memory_names_the_study_and_its_settings(monkeypatch):
     with pytest.raises(registry.ParameterError, match=r"^study 'time_validation' needs more memory than this machine "
                                                       r"has at t_end_s=600.0 \(Unable to allocate 3.07 EiB"):
         registry.run("time_validation", {"t_end_s": 600.0})
+
+
+#: Chapters whose ``Settings.cost`` is still to come, each with why (strict: the test fails once it is there, so the
+#: entry is removed with it).
+AWAITING_COST: dict[str, str] = {}
+
+
+def _costed(studies):
+    return [pytest.param(s, marks=pytest.mark.xfail(strict=True, reason=AWAITING_COST[s])) if s in AWAITING_COST else s
+            for s in studies]
+
+
+@pytest.mark.parametrize("study", _costed(registry.ORDER))
+def test_every_chapter_declares_its_own_cost_estimate(study):
+    """Every chapter's ``Settings`` defines ``cost()`` itself (not inherited: a new chapter deriving from a shared
+    grid must state its own), and its thesis defaults are within the budget (``xr3 all`` runs them)."""
+    from xr3model.study import settings as st
+    cls = registry.chapter(study).Settings
+    assert "cost" in vars(cls), f"{study}: Settings declares no cost() estimate (xr3model.study.settings.Cost)"
+    cost = cls().cost()
+    assert isinstance(cost, st.Cost) and cost.parts and all(p.seconds >= 0 and p.bytes >= 0 for p in cost.parts)
+    assert cost.seconds <= st.BUDGET_SECONDS and cost.bytes <= st.BUDGET_BYTES, (study, cost.seconds, cost.bytes)
+
+
+@pytest.mark.parametrize("route", ["studies run", "sweep", "papermill"])
+def test_a_run_over_the_budget_is_refused_in_one_line_before_anything_runs(route, tmp_path, capsys, monkeypatch):
+    """Values inside the declared ranges that no run here could afford (10⁶ frequencies at 30 speeds: about 28 GiB of
+    response; a 1 µs output step over 3 s): before, they started and ran out of memory or on for hours.  Now each
+    route refuses them in one line naming the study, the settings that drive the estimate, the estimate and the
+    budget, with exit status 2 (papermill by hand: the check cell's one-line ParameterError) and nothing written
+    (the chapter's computation is not reached; about 4 s, the papermill run's kernel)."""
+    import papermill
+    execute = papermill.execute_notebook
+
+    def ran(*a, **k):
+        raise RuntimeError("the run started")
+    monkeypatch.setattr(papermill, "execute_notebook", ran)
+    monkeypatch.setattr(sweeps, "_run_point", ran)
+    speeds = repr([float(v) for v in range(30)])
+    if route == "studies run":
+        code, _, err = main(capsys, "studies", "run", "bode_ahead", "-p", "n_frequencies", "1000000", "-p",
+                              "speeds_kts", speeds, "-p", "results_dir", str(tmp_path / "results"))
+    elif route == "sweep":
+        code, _, err = main(capsys, "sweep", "time_validation", "-p", "dt_s", "0.05,0.000001", "--workers", "1",
+                            "--out", str(tmp_path / "sweeps"))
+    else:                                 # papermill by hand: the generated check cell stops the notebook
+        with pytest.raises(papermill.PapermillExecutionError) as failed:
+            execute(str(ROOT / "studies" / "bode_ahead.ipynb"), str(tmp_path / "out.ipynb"), kernel_name="python3",
+                    parameters={"n_frequencies": 1000000, "speeds_kts": [float(v) for v in range(30)],
+                                "results_dir": str(tmp_path / "results")}, progress_bar=False, cwd=str(ROOT))
+        assert failed.value.ename == "ParameterError" and failed.value.traceback == [
+            f"ParameterError: {failed.value.evalue}"]                            # one line, no traceback
+        (tmp_path / "out.ipynb").unlink()                                       # papermill's own record of the run
+        code, err = 2, f"error: {failed.value.evalue}\n"
+    study, driver = ("time_validation", "dt_s=1e-06") if route == "sweep" else ("bode_ahead", "n_frequencies=1000000")
+    assert code == 2 and len(err.splitlines()) == 1, (code, err)
+    assert err.startswith(f"error: study {study!r} at ") and driver in err, err
+    assert "(estimated for this machine), over the budget of 10 min and 4 GiB per study" in err, err
+    assert not tmp_path.exists() or not list(tmp_path.iterdir())
+
+
+def test_the_memory_estimate_is_conservative_on_a_quick_case():
+    """The peak of the arrays a run allocates (``tracemalloc``, which numpy reports to) is below the estimate's bytes
+    beyond ``BASE_BYTES``.  Time is not asserted here (a timed test measures the machine's load as much as the code):
+    benchmarks/study_cost.py prints every study's estimated against measured seconds, in fresh processes."""
+    import tracemalloc
+
+    from xr3model.study import settings as st
+    study, values = "pitch_spectra", {"n_frequencies": 20000}
+    cost = registry.resolve(study, values)[1].cost()
+    tracemalloc.start()
+    try:
+        registry.run(study, values)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < cost.bytes - st.BASE_BYTES, (study, values, peak, cost.bytes - st.BASE_BYTES)
 
 
 # --- item 9: one line for a set, for 20,30, for an unwritable or relative --out, for a full disk ----------------
@@ -668,3 +779,71 @@ def test_every_value_outside_a_declared_range_is_one_line_and_nothing_is_written
                 pytest.fail(f"{study}: {name}={value!r} raised {type(err).__name__}: {err}")
             pytest.fail(f"{study}: {name}={value!r} was accepted")
     assert tried > 0 and not (tmp_path / "results").exists()
+
+
+def _inside(meta, rng):
+    """A value inside a setting's declared range: often an end of it (the open end approached to 1e-9 of the span),
+    else log-uniform over a span of decades or uniform; a list of 1 to 2000 such values (strictly rising where the
+    setting asks)."""
+    if meta["kind"] == "str":
+        return str(rng.choice(meta["choices"]))
+    lo, hi = float(meta["lo"]), float(meta["hi"])
+
+    def number():
+        r = rng.random()
+        if r < 0.2:
+            v = lo + (hi - lo) * 1e-9 if meta["lo_open"] else lo
+        elif r < 0.4:
+            v = hi
+        elif lo > 0 and hi / lo > 100:
+            v = float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
+        else:
+            v = float(rng.uniform(lo, hi))
+        if meta["integer"]:
+            v = int(min(max(round(v), math.ceil(lo)), math.floor(hi)))
+            if meta["lo_open"] and v == lo:
+                v += 1
+        return v
+    if meta["kind"] != "list":
+        return number()
+    n = int(rng.choice([1, 2, 3, 8, 40, 300, 2000]))
+    values = sorted({number() for _ in range(n)})
+    return values if meta["increasing"] else list(rng.permutation(values).tolist())
+
+
+@pytest.mark.parametrize("study", _costed(registry.ORDER))
+def test_every_value_inside_the_declared_ranges_is_refused_in_one_line_or_within_the_budget(study, tmp_path, capsys):
+    """The other half of the property test: random values inside the declared ranges of every setting of the study
+    (each setting changed in half the draws; the ends of the ranges, many decades and lists of up to 2000 values
+    among them) are either refused by the check the command runs first in one line (a combination the settings'
+    own checks refuse, or a run estimated beyond the budget) with nothing written and, through ``xr3 studies run``,
+    exit status 2, or taken with an estimate within the budget.  In two quick frequency-response studies the
+    taken draw of the largest estimate under 4 s is run to a result.  About 1-2 s of CPU a study (the
+    estimates are arithmetic: nothing is allocated for a refused run)."""
+    from xr3model.study import settings as st
+    rng = np.random.default_rng(27)
+    rows = st.describe(registry.chapter(study).Settings)
+    refused, taken = [], []
+    for _ in range(120 if rows else 1):
+        values = {d["name"]: _inside(d, rng) for d in rows if rng.random() < min(0.5, 3 / len(rows))}
+        try:
+            runner.check(study, values, results_dir=tmp_path / "results", folders=False)
+        except runner.ParameterError as err:
+            assert len(str(err).splitlines()) == 1 and str(err).startswith(f"study {study!r}"), (values, err)
+            refused.append((values, str(err)))
+            continue
+        cost = registry.resolve(study, values)[1].cost()
+        assert cost.seconds <= st.BUDGET_SECONDS and cost.bytes <= st.BUDGET_BYTES, (values, cost)
+        taken.append((cost.seconds, values))
+    assert taken, f"{study}: no draw inside the ranges was taken"
+    for values, message in refused[:10]:                             # through the command: exit 2, the same line
+        args = [w for k, v in values.items() for w in ("-p", k, v if isinstance(v, str) else repr(v))]
+        code, _, err = main(capsys, "studies", "run", study, *args, "-p", "results_dir", str(tmp_path / "results"))
+        assert code == 2 and err == f"error: {message}\n", (values, err)
+    assert not (tmp_path / "results").exists()
+    if study in ("bode_following", "pitch_spectra"):
+        for seconds, values in sorted((t for t in taken if t[0] < 4.0), key=lambda t: t[0])[-1:]:     # the largest
+            try:
+                registry.run(study, values)                            # a result (its time: benchmarks/study_cost.py)
+            except ValueError as err:                                  # a one-line refusal of the physics is an answer
+                assert len(str(err).splitlines()) == 1, (values, err)

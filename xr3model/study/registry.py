@@ -25,12 +25,12 @@ import xarray as xr
 
 from xr3model.study import io
 from xr3model.params import CraftParams, describe, field_names
-from xr3model.study.settings import StudySettings
+from xr3model.study.settings import StudySettings, afford
 from xr3model.study.settings import describe as describe_settings
 
 #: Studies in book order.
 ORDER = ("trim_table", "time_validation", "bode_ahead", "wavelength_nulls", "bode_cross", "bode_following",
-         "pitch_spectra", "root_locus", "describing_function", "cushion_waves", "irregular_seas",
+         "pitch_spectra", "root_locus", "describing_function", "locking_atlas", "cushion_waves", "irregular_seas",
          "irregular_nonlinear", "sea_trial", "ride_control", "claims", "figure_index")
 #: Pages that gather the others' datasets (run after them, from the results folder).
 GATHERING = ("claims", "figure_index")
@@ -61,13 +61,16 @@ def parameter_names(study: str) -> list[str]:
 
 def resolve(study: str, values: dict[str, Any]) -> tuple[CraftParams | None, StudySettings, str]:
     """(craft, settings, results_dir) of ``study`` from a mapping of parameter values, every value
-    checked; an unknown name raises ValueError listing the valid ones."""
+    checked; an unknown name raises ValueError listing the valid ones, and a run estimated beyond the budget
+    (the chapter's ``Settings.cost``, :func:`~xr3model.study.settings.afford`) one line naming what drives it."""
     unknown = sorted(set(values) - set(parameter_names(study)))
     if unknown:
         raise ValueError(f"study {study!r} has no parameter {unknown[0]!r}: valid are {', '.join(parameter_names(study))}")
     craft = craft_defaults(study).replace(**{k: v for k, v in values.items() if k in field_names()}) \
         if takes_craft(study) else None
     settings = chapter(study).Settings.from_mapping(values)
+    if hasattr(settings, "cost"):        # every chapter declares one: tests/test_pipeline_robustness.py fails without
+        afford(study, settings.cost())
     results_dir = values.get("results_dir", "results")
     if not isinstance(results_dir, (str, os.PathLike)) or not str(results_dir):
         raise ValueError(f"results_dir={results_dir!r} must be a folder name")

@@ -10,14 +10,19 @@ import xarray as xr
 from xr3model.frequency.forcing import predicted_nulls
 from xr3model.frequency.response import frequency_response
 from xr3model.params import CraftParams
-from xr3model.study.chapters.grids import EncounterGrid
+from xr3model.study.chapters.grids import EncounterGrid, response_part
 from xr3model.study.registry import finish
-from xr3model.study.settings import setting
+from xr3model.study.settings import estimate, setting
 
 
 @dataclass(frozen=True)
 class Settings(EncounterGrid):
     speeds_kts: list = setting([10.0, 20.0, 30.0], "kt", "speeds (Figs 17, 19, 21)", lo=0.0, hi=60.0, increasing=True)
+
+    def cost(self):
+        """One response over the speeds (:func:`~xr3model.study.chapters.grids.response_part`)."""
+        v = len(self.speeds_kts)
+        return estimate(response_part(self, v, self.n_frequencies * v, "n_frequencies", "speeds_kts"))
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:

@@ -13,14 +13,19 @@ from xr3model.frequency.response import frequency_response
 from xr3model.params import CraftParams
 from xr3model.sea import waves
 from xr3model.series import db, peak_frequency
-from xr3model.study.chapters.grids import EncounterGrid
+from xr3model.study.chapters.grids import EncounterGrid, response_part
 from xr3model.study.registry import finish
-from xr3model.study.settings import setting
+from xr3model.study.settings import estimate, setting
 
 
 @dataclass(frozen=True)
 class Settings(EncounterGrid):
     speeds_kts: list = setting([20.0, 30.0], "kt", "speeds (Figs 27, 30)", lo=0.0, hi=60.0, increasing=True)
+
+    def cost(self):
+        """One response over the speeds per along-hull wave number (:func:`~xr3model.study.chapters.grids.response_part`)."""
+        curves = len(self.speeds_kts) * len(waves.HULL_WAVENUMBERS)
+        return estimate(response_part(self, curves, self.n_frequencies * curves, "n_frequencies", "speeds_kts"))
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:

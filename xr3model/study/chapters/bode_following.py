@@ -12,16 +12,20 @@ import xarray as xr
 from xr3model.frequency.response import frequency_response
 from xr3model.params import CraftParams
 from xr3model.sea import waves
-from xr3model.study.chapters.grids import IncidentGrid
+from xr3model.study.chapters.grids import IncidentGrid, response_part
 from xr3model.study.io import craft_params
 from xr3model.study.registry import finish
-from xr3model.study.settings import setting
+from xr3model.study.settings import estimate, setting
 
 
 @dataclass(frozen=True)
 class Settings(IncidentGrid):
     n_frequencies: int = setting(2000, "1", "exponentially spaced incident frequencies (the thesis used 50)",
                                  lo=2, hi=1_000_000, integer=True)
+
+    def cost(self):
+        """One response at the craft's speed (:func:`~xr3model.study.chapters.grids.response_part`)."""
+        return estimate(response_part(self, 1, self.n_frequencies, "n_frequencies"))
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:

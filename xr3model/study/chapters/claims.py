@@ -13,7 +13,7 @@ import pandas as pd
 import xarray as xr
 
 from xr3model.study import claims_table, io
-from xr3model.study.settings import StudySettings
+from xr3model.study.settings import Part, StudySettings, estimate
 from xr3model.thesis.checks import headline_counts
 from xr3model.thesis.evaluate import STATUSES, feature_table
 from xr3model.thesis.readings import READINGS
@@ -22,7 +22,10 @@ from xr3model.thesis.tolerance import TOLERANCE_CLASSES
 
 @dataclass(frozen=True)
 class Settings(StudySettings):
-    pass
+    def cost(self):
+        """Nothing to choose: every claim on the studies' datasets, measured here by ``benchmarks/study_cost.py`` at 4-6 s and under 50 MB beside
+        the imports, held at 15 s and 200 MB."""
+        return estimate(Part(15.0, 2e8, "its defaults"))
 
 
 TEXT_COLUMNS = (("status", "status"), ("kind", "kind"), ("source", "source"), ("quote", "quote"),

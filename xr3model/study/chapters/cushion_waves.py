@@ -18,9 +18,9 @@ import xarray as xr
 from xr3model.frequency.response import frequency_response
 from xr3model.params import CraftParams
 from xr3model.sea import waves
-from xr3model.study.chapters.grids import EncounterGrid
+from xr3model.study.chapters.grids import EncounterGrid, response_part
 from xr3model.study.registry import finish
-from xr3model.study.settings import setting
+from xr3model.study.settings import estimate, setting
 from xr3model.thesis import statements
 
 #: ch. V.E.1: the linear model's deficit to Loads and Motions in heave and pitch (dB, 10 log10), by speed.
@@ -50,6 +50,13 @@ class Settings(EncounterGrid):
             raise ValueError(f"lw_omega_i_min={self.lw_omega_i_min!r} must be below lw_omega_i_max={self.lw_omega_i_max!r}")
         if not self.band_lo < self.band_hi:
             raise ValueError(f"band_lo={self.band_lo!r} must be below band_hi={self.band_hi!r}")
+
+    def cost(self):
+        """The ahead-sea response and the long-wave limit over the speeds, for every wave forcing
+        (:func:`~xr3model.study.chapters.grids.response_part`)."""
+        curves = len(self.speeds_kts) * len(waves.WAVE_FORCINGS)
+        return estimate(response_part(self, curves, self.n_frequencies * curves, "n_frequencies", "speeds_kts"),
+                        response_part(self, curves, self.lw_n * curves, "lw_n", "speeds_kts"))
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:

@@ -13,7 +13,7 @@ import xarray as xr
 from xr3model.nonlinear import gapping, regular_waves
 from xr3model.params import CraftParams
 from xr3model.study.registry import finish
-from xr3model.study.settings import StudySettings, setting
+from xr3model.study.settings import Part, StudySettings, estimate, setting
 from xr3model.study.workers import executor
 
 
@@ -49,6 +49,28 @@ class Settings(StudySettings):
             raise ValueError(f"lc_max_s={self.lc_max_s!r} must be at least two windows, 2 lc_window_s = {2 * self.lc_window_s!r}")
         if abs(self.lc_window_s / 0.02 - round(self.lc_window_s / 0.02)) > 1e-9:
             raise ValueError(f"lc_window_s={self.lc_window_s!r} must be a whole number of 0.02 s samples")
+
+    def cost(self):
+        """The three stages of :func:`run` one after another (as if on one worker), each at its longest: the wave runs,
+        their predictions and starts (3 s a speed, 0.3 s a run) and their batch until ``max_periods`` (0.1 s a period
+        and 5 ms a run and period, in proportion to ``samples_per_period``; an analysis window of samples per run
+        held), every speed's calm-water cycle (6 s) and run until ``lc_max_s`` (0.05 s per second of it), and the
+        prediction curves (0.04 s a point: ``curve_points`` per speed and amplitude).  Measured here by
+        ``benchmarks/study_cost.py`` at about half these: 2.5 s a speed, 0.1 s a period, 2 ms a run and period, 3-10
+        s a calm-water speed at 300 s, 17-21 ms a curve point.  Runs that settle early take less: at the defaults
+        the chapter takes about a minute of the three its estimate allows."""
+        speeds = len(self.speeds_kts)
+        runs = speeds * len(self.amplitudes_ft) * len(self.omega_factors)
+        per_period = self.samples_per_period / 24 * (0.1 + 0.005 * runs)
+        window = max(self.analysis_periods, 10) * self.samples_per_period
+        return estimate(
+            Part(3.0 * speeds + 0.3 * runs + per_period * self.max_periods, 400.0 * runs * window,
+                 self.named("max_periods", "samples_per_period", "analysis_periods", "speeds_kts", "amplitudes_ft",
+                            "omega_factors")),
+            Part(speeds * (6.0 + 0.05 * self.lc_max_s), 400.0 * self.lc_max_s / 0.02,
+                 self.named("lc_max_s", "lc_window_s", "speeds_kts")),
+            Part(0.04 * speeds * len(self.amplitudes_ft) * self.curve_points, 0.0,
+                 self.named("curve_points", "speeds_kts", "amplitudes_ft")))
 
 
 def gap_element(ratio) -> xr.Dataset:

@@ -9,13 +9,16 @@ from pathlib import Path
 import xarray as xr
 
 from xr3model.study import io
-from xr3model.study.settings import StudySettings
+from xr3model.study.settings import Part, StudySettings, estimate
 from xr3model.thesis.figures import FIGURES, book_anchor
 
 
 @dataclass(frozen=True)
 class Settings(StudySettings):
-    pass
+    def cost(self):
+        """Nothing to choose: the index over the studies' datasets, measured here by ``benchmarks/study_cost.py`` at 4-6 s and under 50 MB beside
+        the imports, held at 15 s and 200 MB."""
+        return estimate(Part(15.0, 2e8, "its defaults"))
 
 
 def run(results_dir: str) -> xr.Dataset:

@@ -6,7 +6,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from xr3model.study.settings import StudySettings, setting
+from xr3model.study.settings import Part, StudySettings, setting
+
+#: Seconds and bytes per point of ``frequency.response.frequency_response`` (one frequency at one speed, heading,
+#: forcing and hull wave number), and seconds per speed (its trim and linear model): measured here by
+#: ``benchmarks/study_cost.py`` at 3-5 µs and 200-500 B a point (the dataset's variables and the temporaries), held
+#: with a margin of about 2.
+RESPONSE_POINT_S, RESPONSE_POINT_BYTES, RESPONSE_SPEED_S = 8e-6, 1000.0, 0.01
+
+
+def response_part(settings: StudySettings, curves: int, points: int, *drivers: str) -> Part:
+    """The estimate (:class:`~xr3model.study.settings.Part`) of ``frequency_response`` calls over ``curves`` speeds in
+    all (each trimmed and linearised) and ``points`` points in all, growing with the settings ``drivers``."""
+    return Part(RESPONSE_SPEED_S * curves + RESPONSE_POINT_S * points, RESPONSE_POINT_BYTES * points,
+                settings.named(*drivers))
 
 
 @dataclass(frozen=True)

@@ -27,7 +27,7 @@ from xr3model.sea import seaway, spectra, waves
 from xr3model.study.chapters.irregular_seas import CRAFT, _component_responses, contact_r0  # noqa: F401  (CRAFT: this study's craft)
 from xr3model.study.chapters.seas import SeaSettings
 from xr3model.study.registry import finish
-from xr3model.study.settings import setting
+from xr3model.study.settings import Part, estimate, setting
 from xr3model.timedomain import irregular_runs
 
 
@@ -64,6 +64,22 @@ class Settings(SeaSettings):
 
     def frequencies(self):
         return np.geomspace(self.omega_i_min, self.omega_i_max, self.n_frequencies)
+
+    def cost(self):
+        """Per craft (two: the chapter's fin and none), the non-linear and linear runs by RK4 over
+        ``sim_settle_s + nl_duration_s`` at ``nl_dt_s`` for every sea state of ``nl_hs_ft`` at once: measured here by
+        ``benchmarks/study_cost.py`` at 1.3 ms per step and craft (three seas) and 1.65 µs more per step, craft and
+        wave, held at twice that; the records (10 kB per step and sea state) and the tabulated sea (a block of 1001
+        times × waves × seas, complex, four times); the spectral prediction over ``n_frequencies``; 3 s for the trims
+        and the realised seas."""
+        steps = round((self.sim_settle_s + self.nl_duration_s) / self.nl_dt_s)
+        seas, waves_ = len(self.nl_hs_ft), self.sim_components
+        per_step = 2 * (2.6e-3 * (1 + seas / 3) / 2 + 3.3e-6 * waves_ * seas / 3)
+        return estimate(
+            Part(3.0, 0.0, "its trims and seas"),
+            Part(per_step * steps, 1e4 * steps * seas + 64 * 1001 * waves_ * seas,
+                 self.named("sim_settle_s", "nl_duration_s", "nl_dt_s", "sim_components", "nl_hs_ft")),
+            Part(2 * 2e-4 * self.n_frequencies, 3000.0 * self.n_frequencies, self.named("n_frequencies")))
 
 
 KEYS = ("nl_pitch_rms_deg", "nl_gap_fraction", "nl_linear_pitch_rms_deg", "nl_linear_gap_fraction",

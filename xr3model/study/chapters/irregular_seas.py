@@ -38,7 +38,7 @@ from xr3model.params import CraftParams
 from xr3model.sea import seaway, spectra, waves
 from xr3model.study.chapters.seas import SeaSettings
 from xr3model.study.registry import finish
-from xr3model.study.settings import setting
+from xr3model.study.settings import Part, estimate, setting
 from xr3model.timedomain import irregular_runs
 
 #: JONSWAP γ of the reference-sea table: DNV-RP-C205 §3.5.5.5's for the trial sea, and the JONSWAP mean.
@@ -93,6 +93,24 @@ class Settings(SeaSettings):
 
     def frequencies(self):
         return np.geomspace(self.omega_i_min, self.omega_i_max, self.n_frequencies)
+
+    def cost(self):
+        """The stages of :func:`run`, each with seconds per unit measured here by ``benchmarks/study_cost.py`` and
+        held with a margin of about 2: the reference sea and its alternatives (five transfer functions of every
+        forcing over ``n_frequencies``: 0.1 ms a frequency), the operability picture (0.016 s per speed and heading
+        at 45 sea states of up to 600 frequencies), the linear check (RK4 at 0.04 s over four seas of
+        ``sim_components`` waves: 0.09 µs per step and wave; its phasor blocks, 1024 times × waves, complex) and the
+        pitch mode (two trims a speed)."""
+        pairs, seas = len(self.speeds_kts) * len(self.headings_deg), 41 + len(self.operability_hs_ft)
+        steps = round((self.sim_settle_s + self.sim_duration_s) / 0.04)
+        return estimate(
+            Part(2e-4 * self.n_frequencies, 3000.0 * self.n_frequencies, self.named("n_frequencies")),
+            Part(0.03 * pairs * seas / 45 * min(self.n_frequencies, 600) / 600,
+                 1e7 * len(self.headings_deg) * seas / 45 + 5e4 * pairs * seas / 45,
+                 self.named("speeds_kts", "headings_deg", "operability_hs_ft")),
+            Part(2e-7 * steps * self.sim_components * 4, 1000.0 * steps + 2 * 16 * 1024 * self.sim_components,
+                 self.named("sim_settle_s", "sim_duration_s", "sim_components")),
+            Part(0.01 * len(self.speeds_kts), 0.0, self.named("speeds_kts")))
 
 
 def operability_seas(s: Settings, g_ft_s2: float):

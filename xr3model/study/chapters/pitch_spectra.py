@@ -9,9 +9,9 @@ import xarray as xr
 
 from xr3model.frequency.response import frequency_response
 from xr3model.params import CraftParams
-from xr3model.study.chapters.grids import IncidentGrid
+from xr3model.study.chapters.grids import IncidentGrid, response_part
 from xr3model.study.registry import finish
-from xr3model.study.settings import setting
+from xr3model.study.settings import estimate, setting
 
 #: ch. VI: the trial runs were made at 15 kts.
 CRAFT = {"speed_kts": 15.0}
@@ -26,6 +26,10 @@ class Settings(IncidentGrid):
                                  "at 7.8)", lo=0.0, hi=1000.0, lo_open=True)
     omega_e_plot_max: float = setting(7.85, "rad s-1", "the thesis's plotted range for ahead and cross seas",
                                       lo=0.0, hi=1000.0, lo_open=True)
+
+    def cost(self):
+        """One response at the craft's speed from three headings (:func:`~xr3model.study.chapters.grids.response_part`)."""
+        return estimate(response_part(self, 1, 3 * self.n_frequencies, "n_frequencies"))
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:

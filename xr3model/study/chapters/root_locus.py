@@ -15,7 +15,13 @@ from xr3model.model.trim import trim
 from xr3model.params import CraftParams
 from xr3model.series import zero_crossings
 from xr3model.study.registry import finish
-from xr3model.study.settings import StudySettings, setting
+from xr3model.study.settings import (
+    StudySettings,
+    eigen_part,
+    estimate,
+    setting,
+    span_count,
+)
 
 
 @dataclass(frozen=True)
@@ -35,6 +41,14 @@ class Settings(StudySettings):
 
     def speeds(self) -> np.ndarray:
         return np.arange(self.speed_min_kts, self.speed_max_kts + self.speed_step_kts / 2, self.speed_step_kts)
+
+    def cost(self):
+        """The modes over speed × X_cp (the craft's added) × fin area × C_la at ``EIGEN_POINT_S`` a point, their
+        tracking along speed included (measured with it)."""
+        points = (span_count(self.speed_min_kts, self.speed_max_kts, self.speed_step_kts) * (len(self.xcp_values_ft) + 1)
+                  * len(self.fin_areas_ft2) * len(self.cla_values))
+        return estimate(eigen_part(self, points, "speed_step_kts", "speed_min_kts", "speed_max_kts", "xcp_values_ft",
+                                   "fin_areas_ft2", "cla_values"))
 
 
 def poles_and_zeros(p: CraftParams, fin_areas_ft2) -> xr.Dataset:

@@ -36,7 +36,7 @@ from xr3model.params import CraftParams
 from xr3model.sea import seaway, spectra, waves
 from xr3model.study.chapters.seas import SeaSettings
 from xr3model.study.registry import finish
-from xr3model.study.settings import setting
+from xr3model.study.settings import Part, estimate, setting
 
 CRAFT = {"speed_kts": 15.0}
 DEG = 180 / np.pi
@@ -91,6 +91,30 @@ class Settings(SeaSettings):
             raise ValueError(f"analog_rate_hz={self.analog_rate_hz!r} must be a whole multiple of sample_rate_hz")
         if self.segment_s > self.modern_duration_s / 2:
             raise ValueError(f"segment_s={self.segment_s!r} must be at most half of modern_duration_s={self.modern_duration_s!r}")
+
+    def cost(self):
+        """Per heading of ``headings_deg``: the analog record (``n_samples`` at ``analog_rate_hz``), today's record
+        (made at ``GEN_RATE_HZ`` from the ``sim_components`` waves, resampled to ``modern_rate_hz``, reduced), the
+        sea's own per-wave work, and the double-peak chance (``mc_trials`` records of ``n_samples`` from
+        ``mc_components`` waves).  Seconds per unit measured here by ``benchmarks/study_cost.py`` and held at about
+        twice: 1 ns per record sample and wave, 2.6 µs per sample of today's record, 0.3 ms per wave, 0.35 µs per
+        sample of a drawn record; bytes: the records (200 B an analog, 150 B a modern sample), the phasor block
+        (1024 times × waves, complex, twice) and the drawn records (complex); the calm-water cycle (2-3 s) at 4 s."""
+        heads = len(self.headings_deg)
+        t_raw = self.n_samples * round(self.analog_rate_hz / self.sample_rate_hz)
+        t_gen = round(self.modern_duration_s * GEN_RATE_HZ)
+        t_mod = t_gen * round(self.modern_rate_hz / GEN_RATE_HZ)
+        waves_, mc = self.sim_components, self.mc_components
+        drawn = self.mc_trials * self.n_samples
+        return estimate(
+            Part(4.0, 0.0, "its calm-water cycle and the transfer functions"),
+            Part(heads * (2e-9 * waves_ * t_raw + 5e-6 * t_raw), 200.0 * t_raw,
+                 self.named("n_samples", "analog_rate_hz", "sample_rate_hz", "sim_components")),
+            Part(heads * (2e-9 * waves_ * t_gen + 5e-6 * t_mod), 150.0 * t_mod + 40.0 * t_gen,
+                 self.named("modern_duration_s", "modern_rate_hz", "sim_components")),
+            Part(heads * 6e-4 * waves_, 2 * 16 * 1024 * waves_, self.named("sim_components", "headings_deg")),
+            Part(heads * (7e-7 * drawn + 2e-9 * drawn * mc), 16.0 * self.n_samples * mc + 24.0 * drawn + 16.0 * mc * self.mc_trials,
+                 self.named("mc_trials", "n_samples", "mc_components")))
 
 
 PLOT_OMEGA = np.linspace(0.05, 7.85, 400)          # the thesis's plotted range, 0 to 7.85 rad/s

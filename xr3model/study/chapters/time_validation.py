@@ -27,7 +27,7 @@ import xarray as xr
 from xr3model.model.eigen import MODES
 from xr3model.params import FPS_PER_KNOT, CraftParams
 from xr3model.study.registry import finish
-from xr3model.study.settings import StudySettings, setting
+from xr3model.study.settings import Part, StudySettings, estimate, setting
 from xr3model.thesis import statements
 from xr3model.timedomain.simulate import relative_error_pct, step_dataset, weight_step
 
@@ -54,6 +54,16 @@ class Settings(StudySettings):
     def check(self):
         if self.dt_s > self.t_end_s:
             raise ValueError(f"dt_s={self.dt_s!r} must not exceed t_end_s={self.t_end_s!r}")
+
+    def cost(self):
+        """Two step runs (the craft's and the listing's), each non-linear by ``solve_ivp`` over ``t_end_s`` and linear,
+        sampled every ``dt_s``: measured here by ``benchmarks/study_cost.py`` at 0.06 s per simulated second and 0.1 ms
+        per output sample for the two, held at 0.15 s and 0.3 ms; 4 kB a sample (the series of both models, the
+        integrator's output); the two trims, 1.3 s measured, at 1.5 s."""
+        samples = 2 * (round(self.t_end_s / self.dt_s) + 1)
+        return estimate(Part(1.5, 0.0, "its trims (the listing's 250-pass iteration)"),
+                        Part(0.15 * self.t_end_s, 0.0, self.named("t_end_s")),
+                        Part(3e-4 * samples, 4000.0 * samples, self.named("t_end_s", "dt_s")))
 
 
 def with_loads_and_motions(ds: xr.Dataset) -> xr.Dataset:

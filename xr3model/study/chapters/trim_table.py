@@ -18,7 +18,13 @@ from xr3model.model.linear import linearize, numerical_jacobian
 from xr3model.model.trim import trim
 from xr3model.params import FPS_PER_KNOT, CraftParams
 from xr3model.study.registry import finish
-from xr3model.study.settings import StudySettings, setting
+from xr3model.study.settings import (
+    StudySettings,
+    eigen_part,
+    estimate,
+    setting,
+    span_count,
+)
 from xr3model.thesis import statements
 
 #: The time-domain listing's speed card, PARAMETER ... V=33. (ft/s; that listing has no V=1.68*V line).
@@ -42,6 +48,12 @@ class Settings(StudySettings):
 
     def speeds(self) -> np.ndarray:
         return np.arange(self.speed_min_kts, self.speed_max_kts + self.speed_step_kts / 2, self.speed_step_kts)
+
+    def cost(self):
+        """The trim and modes over speed and weight (the craft's weight added), at ``EIGEN_POINT_S`` a point; the
+        tables and Jacobians are in ``BASE_SECONDS``."""
+        points = span_count(self.speed_min_kts, self.speed_max_kts, self.speed_step_kts) * (len(self.sweep_weights_lbf) + 1)
+        return estimate(eigen_part(self, points, "speed_min_kts", "speed_max_kts", "speed_step_kts", "sweep_weights_lbf"))
 
 
 def jacobians(p: CraftParams) -> xr.Dataset:

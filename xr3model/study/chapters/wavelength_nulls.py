@@ -12,8 +12,9 @@ from xr3model.frequency.forcing import predicted_nulls, wave_integrals
 from xr3model.frequency.response import frequency_response
 from xr3model.params import CraftParams
 from xr3model.sea import waves
+from xr3model.study.chapters.grids import response_part
 from xr3model.study.registry import finish
-from xr3model.study.settings import StudySettings, setting
+from xr3model.study.settings import StudySettings, estimate, setting
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,11 @@ class Settings(StudySettings):
         if not self.l_over_lambda_min < self.l_over_lambda_max:
             raise ValueError(f"l_over_lambda_min={self.l_over_lambda_min!r} must be below "
                              f"l_over_lambda_max={self.l_over_lambda_max!r}")
+
+    def cost(self):
+        """One response over the speeds, and the hull integrals (:func:`~xr3model.study.chapters.grids.response_part`)."""
+        v = len(self.speeds_kts)
+        return estimate(response_part(self, v, self.n_frequencies * (v + 1), "n_frequencies", "speeds_kts"))
 
 
 def run(p: CraftParams, s: Settings) -> xr.Dataset:
