@@ -19,6 +19,7 @@ parts:
     chapters:
       - file: chapters/root_locus
       - file: chapters/describing_function
+      - file: chapters/locking_atlas
   - caption: Irregular seas and the sea trial (ch. I, V.E.1, VI, VII)
     numbered: true
     chapters:

@@ -21,7 +21,7 @@ FOLDER = Path(__file__).resolve().parent / "golden"
 #: error series 2(a − b)/(a + b) between two nearly equal runs amplify the integrator's error by |a|/|a − b|
 #: (10³ for P̄b, more where z̈ passes zero); 1e-4 for the describing-function study, whose simulations
 #: integrate chaotic-looking transients to rtol 1e-8.
-RTOL = {"time_validation": 1e-5, "describing_function": 1e-4}
+RTOL = {"time_validation": 1e-5, "describing_function": 1e-4, "locking_atlas": 1e-4}
 #: Relative tolerance of the golden coordinates: grids and the frequencies computed from eigenvalues.
 COORD_RTOL = 1e-9
 #: Attributes that change with the checkout, not with the physics (not stored in the golden datasets).

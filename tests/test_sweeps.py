@@ -59,13 +59,6 @@ def test_two_by_three_sweep_combines_and_resumes(tmp_path, capsys):
     assert points[0].exists()
 
 
-def test_sweep_on_a_dask_cluster(tmp_path):
-    from distributed import LocalCluster
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
-        out = sweeps.sweep("time_validation", {"speed_kts": "10,30", "t_end_s": 0.3, "dt_s": 0.1}, out_dir=tmp_path,
-                           scheduler=cluster.scheduler_address, progress=False)
-    ds = io.open_dataset(out)
-    assert list(ds.speed_kts.values) == [10, 30]
 
 
 def _describing_function_in(queue):

@@ -22,11 +22,18 @@ over all runs, letting one run's error dilute among N), one call evaluating ever
 run's own phase; steps clipped to land on every sample phase (the samples are step points, not
 interpolated), a run through its window's samples waiting for the others; and a run frozen the moment
 its plenum meets the water while the others go on (``solve_ivp`` has one terminal event for the whole
-system).  A run thus takes the steps it would take alone, whatever batch it is in: its lines do not
+system).  Only the runs still stepping are evaluated: a run through its window's samples, or frozen, waits
+at no cost (before, every run was evaluated at every batch step, a waiting one with a zero step: on the
+locking atlas's batches, where one stiff gapping run takes 150–250 steps a period and most take 30–60, that
+was most of the right-hand-side work).  A run thus takes the steps it would take alone, whatever batch it is in: its lines do not
 depend on the other runs (to rounding, 1e-8 or better; one run alone is the scalar path to the last bit),
 and a batch takes as many steps as its most demanding run, not the union of every run's (on the default
 grid at 110 periods, 14 473 steps against 13 777 for the 10-kt runs alone, where one step for the
-batch, set by its worst run, took 18 081).  The error is scaled by ``tol`` × (|x| + 1 ft, 1 ft/s,
+batch, set by its worst run, took 18 081).  "To rounding" is all a batch promises: where a run's motion is
+sensitive to its start (an irregular run, or a transient that wanders near the plenum limit), rounding
+differences of 1e-12 between batch compositions grow (to 1e-9 in a period and a half on a 20-kt run at 0.3 ω_c
+in the locking atlas) and such a run's outcome can depend on the batch it ran in; the same batch gives the same
+bits.  The error is scaled by ``tol`` × (|x| + 1 ft, 1 ft/s,
 0.1 rad, 1 rad/s, 1 slug).
 Measured on the default grid's runs:
 
@@ -118,23 +125,44 @@ class Batch:
         self.steps = 0                     # batch steps (see the class docstring)
         self.evaluations = 0
         self.calls = 0
-        self._single = None                # the scalar wave of a batch of one run (_alone)
+        self._subset = None                # the rates, wave and speeds of the runs stepping (_columns)
 
     @property
     def size(self) -> int:
         return self.x.shape[1]
 
-    def rate_of_change(self, tau: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """dx/dτ = f(x, t = τ/rate)/rate for every run at its own phase τ (``forces.derivative`` on the stacked
-        states; one run alone — a calm-water cycle, the last run of a batch — as a plain state: 85 µs a call
-        where a batch of one took 212 µs)."""
+    def rate_of_change(self, tau: np.ndarray, x: np.ndarray, cols: np.ndarray | None = None) -> np.ndarray:
+        """dx/dτ = f(x, t = τ/rate)/rate for the runs ``cols`` (default every run; ``x`` and ``tau`` are theirs)
+        at their own phases τ (``forces.derivative`` on the stacked states; one run alone — a calm-water cycle,
+        the last run stepping — as a plain state: 85 µs a call where a batch of one took 212 µs)."""
         self.evaluations += x.shape[1]
         self.calls += 1
+        rate, sea, speed = self._columns(cols)
         if x.shape[1] == 1:
-            rate, speed = float(self.rate[0]), None if self.speed_ft_s is None else float(self.speed_ft_s[0])
-            return forces.derivative(self.p, x[:, 0], sea=self._alone(), t_s=float(tau[0]) / rate,
-                                     speed_ft_s=speed)[:, None] / rate
-        return forces.derivative(self.p, x, sea=self.sea, t_s=tau / self.rate, speed_ft_s=self.speed_ft_s) / self.rate
+            return forces.derivative(self.p, x[:, 0], sea=self._scalar(sea), t_s=float(tau[0]) / float(rate[0]),
+                                     speed_ft_s=None if speed is None else float(speed[0]))[:, None] / rate
+        return forces.derivative(self.p, x, sea=sea, t_s=tau / rate, speed_ft_s=speed) / rate
+
+    def _columns(self, cols):
+        """(rates, wave, speeds) of the runs ``cols`` (None: all), the wave of a subset kept until the subset
+        changes (within :meth:`advance` the stepping runs only ever shrink, so it is made once per change)."""
+        if cols is None:
+            return self.rate, self.sea, self.speed_ft_s
+        key = len(cols)
+        if self._subset is None or self._subset[0] != key:
+            sea = None if self.sea is None else _take(self.sea, cols)
+            speed = self.speed_ft_s
+            self._subset = (key, (self.rate[cols], sea, None if speed is None else speed[cols]))
+        return self._subset[1]
+
+    @staticmethod
+    def _scalar(sea):
+        """A batch wave of one run as a scalar wave."""
+        if sea is None:
+            return None
+        return dataclasses.replace(sea, amplitude_ft=float(sea.amplitude_ft[0]), omega_i=float(sea.omega_i[0]),
+                                   ramp_s=float(sea.ramp_s[0]),
+                                   speed_kts=None if sea.speed_kts is None else float(sea.speed_kts[0]))
 
     @property
     def speed_ft_s(self) -> np.ndarray | None:
@@ -143,20 +171,11 @@ class Batch:
             return None
         return FPS_PER_KNOT * np.asarray(self.sea.speed_kts, dtype=float)
 
-    def _alone(self) -> contact.RegularWave | None:
-        """The wave of the batch's one run, as a scalar wave (kept until :meth:`keep`)."""
-        if self.sea is None:
-            return None
-        if self._single is None:
-            speed = None if self.sea.speed_kts is None else float(self.sea.speed_kts[0])
-            self._single = dataclasses.replace(self.sea, amplitude_ft=float(self.sea.amplitude_ft[0]),
-                                               omega_i=float(self.sea.omega_i[0]), ramp_s=float(self.sea.ramp_s[0]),
-                                               speed_kts=speed)
-        return self._single
-
-    def clearance(self, tau: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """``plenum.clearance`` (ft³) of every run at its phase ``tau``: the model holds while it is positive."""
-        cushion = contact.hull_terms(self.p, self.sea, tau / self.rate)[0]
+    def clearance(self, tau: np.ndarray, x: np.ndarray, cols: np.ndarray | None = None) -> np.ndarray:
+        """``plenum.clearance`` (ft³) of the runs ``cols`` (default all) at their phases ``tau``: the model holds
+        while it is positive."""
+        rate, sea, _ = self._columns(cols)
+        cushion = contact.hull_terms(self.p, sea, tau / rate)[0]
         return plenum.clearance(self.p, x[0] + self.p.zs_ft, x[2], cushion)
 
     def report(self, stats: dict | None) -> None:
@@ -166,11 +185,9 @@ class Batch:
 
     def keep(self, mask: np.ndarray) -> None:
         """Drop the runs where ``mask`` is False."""
-        self.x, self.rate, self.ids, self.h, self._single = self.x[:, mask], self.rate[mask], self.ids[mask], self.h[mask], None
+        self.x, self.rate, self.ids, self.h, self._subset = self.x[:, mask], self.rate[mask], self.ids[mask], self.h[mask], None
         if self.sea is not None:
-            speed = None if self.sea.speed_kts is None else self.sea.speed_kts[mask]
-            self.sea = dataclasses.replace(self.sea, amplitude_ft=self.sea.amplitude_ft[mask],
-                                           omega_i=self.sea.omega_i[mask], ramp_s=self.sea.ramp_s[mask], speed_kts=speed)
+            self.sea = _take(self.sea, mask)
 
     def advance(self, n_samples: int, h_sample: float, tol: float):
         """Integrate over n_samples sample intervals of h_sample in τ, each run with its own adaptive steps
@@ -192,49 +209,67 @@ class Batch:
         k = np.empty((last + 1, 5, n))
         first = self.samples * h_sample
         tau = np.full(n, first)
+        self._subset = None
         with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
             k[last] = self.rate_of_change(tau, self.x)
             g0 = self.clearance(tau, self.x)
+            count = n
             while (stepping := ~frozen & (reached < n_samples)).any():
-                live = stepping.astype(float)               # a run through its samples or frozen waits (h = 0)
-                target = first + (reached + 1) * h_sample
-                h = np.where(stepping, np.minimum(self.h, target - tau), 0.0)
-                x = self.x
-                k[0] = k[last]
+                # only the runs still stepping are evaluated: a run through its window's samples, or frozen,
+                # waits without costing a state evaluation (the set only shrinks within a call)
+                act = np.flatnonzero(stepping)
+                cols = None if len(act) == n else act
+                if len(act) != count:
+                    count, self._subset = len(act), None
+                x, tau_a, h_prev = self.x[:, act], tau[act], self.h[act]
+                target = first + (reached[act] + 1) * h_sample
+                h = np.minimum(h_prev, target - tau_a)
+                ka = np.empty((last + 1, 5, len(act)))
+                ka[0] = k[last][:, act]
                 for s in range(1, last):
-                    dx = (a[s, :s] @ k[:s].reshape(s, -1)).reshape(x.shape)
-                    k[s] = live * self.rate_of_change(tau + c[s] * h, x + h * dx)
-                x1 = x + h * (b @ k[:last].reshape(last, -1)).reshape(x.shape)
-                k[last] = live * self.rate_of_change(tau + h, x1)
+                    dx = (a[s, :s] @ ka[:s].reshape(s, -1)).reshape(x.shape)
+                    ka[s] = self.rate_of_change(tau_a + c[s] * h, x + h * dx, cols)
+                x1 = x + h * (b @ ka[:last].reshape(last, -1)).reshape(x.shape)
+                ka[last] = self.rate_of_change(tau_a + h, x1, cols)
                 scale = tol * (_SCALE + np.maximum(np.abs(x), np.abs(x1)))
-                err = np.sqrt(np.mean((h * (e @ k.reshape(last + 1, -1)).reshape(x.shape) / scale) ** 2, axis=0))
-                g1 = self.clearance(tau + h, x1)
-                bad = stepping & ~(np.all(np.isfinite(x1), axis=0) & np.isfinite(err))
+                err = np.sqrt(np.mean((h * (e @ ka.reshape(last + 1, -1)).reshape(x.shape) / scale) ** 2, axis=0))
+                g1 = self.clearance(tau_a + h, x1, cols)
+                g0a = g0[act]
+                bad = ~(np.all(np.isfinite(x1), axis=0) & np.isfinite(err))
                 shorter = bad & (h > _H_MIN * h_sample)     # a stage left the model (V_b ≤ 0): a shorter step
-                hit = stepping & ~bad & (g1 <= 0)
+                hit = ~bad & (g1 <= 0)
                 factor = np.where(err > 0, _SAFETY * err ** exponent, _GROW)
-                rejected = stepping & ~bad & ~hit & (err > 1)
+                rejected = ~bad & ~hit & (err > 1)
                 stop_bad = bad & ~shorter
-                tau_stop[stop_bad], why[stop_bad] = tau[stop_bad], "non-finite"
-                tau_stop[hit] = (tau + h * g0 / (g0 - g1))[hit]
-                why[hit] = "plenum"
-                frozen |= stop_bad | hit
-                accepted = stepping & ~bad & ~hit & ~rejected
+                tau_stop[act[stop_bad]], why[act[stop_bad]] = tau_a[stop_bad], "non-finite"
+                tau_stop[act[hit]] = (tau_a + h * g0a / (g0a - g1))[hit]
+                why[act[hit]] = "plenum"
+                frozen[act] |= stop_bad | hit
+                accepted = ~bad & ~hit & ~rejected
                 grown = h * np.minimum(_GROW, factor)
-                self.h = np.select([shorter, rejected, accepted & (h < self.h), accepted],
-                                   [h / 4, h * np.maximum(_SHRINK, factor), np.maximum(self.h, grown), grown], self.h)
-                self.x = np.where(accepted, x1, x)
-                g0 = np.where(accepted, g1, g0)
-                k[last] = np.where(accepted, k[last], k[0])  # FSAL: a run not moved keeps its derivative
-                landed = accepted & (h == target - tau)
-                tau = np.where(landed, target, np.where(accepted, tau + h, tau))
-                samples[reached[landed] + 1, :, np.flatnonzero(landed)] = self.x[:, landed].T
-                reached += landed
+                self.h[act] = np.select([shorter, rejected, accepted & (h < h_prev), accepted],
+                                        [h / 4, h * np.maximum(_SHRINK, factor), np.maximum(h_prev, grown), grown], h_prev)
+                self.x[:, act] = np.where(accepted, x1, x)
+                g0[act] = np.where(accepted, g1, g0a)
+                k[last][:, act] = np.where(accepted, ka[last], ka[0])  # FSAL: a run not moved keeps its derivative
+                landed = accepted & (h == target - tau_a)
+                tau[act] = np.where(landed, target, np.where(accepted, tau_a + h, tau_a))
+                done = act[landed]
+                samples[reached[done] + 1, :, done] = self.x[:, done].T
+                reached[done] += 1
                 self.steps += 1
+        self._subset = None
         for j in np.flatnonzero(frozen):                    # a frozen run holds its last valid state
             samples[reached[j] + 1:, :, j] = self.x[:, j]
         self.samples += n_samples
         return samples, first + h_sample * np.arange(n_samples + 1), (tau_stop, why)
+
+
+def _take(sea: contact.RegularWave, which) -> contact.RegularWave:
+    """The batch wave of the runs ``which`` (a mask or indices)."""
+    speed = None if sea.speed_kts is None else sea.speed_kts[which]
+    return dataclasses.replace(sea, amplitude_ft=sea.amplitude_ft[which], omega_i=sea.omega_i[which],
+                               ramp_s=sea.ramp_s[which], speed_kts=speed)
 
 
 def _stop_status(why: str, t_s: float) -> str:

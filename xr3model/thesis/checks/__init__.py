@@ -27,6 +27,7 @@ from xr3model.thesis import reductions as _reductions
 from xr3model.thesis.checks import (
     bode_ahead,
     describing_function,
+    locking_atlas,
     pitch_spectra,
     ride_control,
     root_locus,
@@ -50,7 +51,7 @@ def _calibrated(rows: list[Check]) -> list[Check]:
 
 #: Every check, chapter by chapter (the order of the claims table), each with the readings that calibrate it.
 CHECKS: list[Check] = _calibrated([*trim_table.CHECKS, *root_locus.CHECKS, *describing_function.CHECKS,
-                                   *time_validation.CHECKS, *bode_ahead.CHECKS, *wavelength_nulls.CHECKS,
+                                   *locking_atlas.CHECKS, *time_validation.CHECKS, *bode_ahead.CHECKS, *wavelength_nulls.CHECKS,
                                    *pitch_spectra.CHECKS, *ride_control.CHECKS])
 
 
@@ -61,7 +62,7 @@ def calibrated_by() -> dict[str, list[str]]:
 #: The stored sensitivity table (package data, written by ``xr3 claims sensitivity``).
 SENSITIVITY_FILE = "data/claims_sensitivity.csv"
 #: Studies the sensitivity run leaves out: minutes per run (their claims' sensitivity reads "not computed").
-SENSITIVITY_SKIP = ("describing_function",)
+SENSITIVITY_SKIP = ("describing_function", "locking_atlas")
 
 
 def features() -> dict[str, str]:
