@@ -101,7 +101,7 @@ def test_kalman_gain_against_scipy(designs, speed):
 @pytest.mark.parametrize("speed", [10.0, 20.0, 30.0])
 def test_closed_loop_poles_are_the_regulator_and_the_estimator(designs, speed):
     """On the design model the LQG closed loop has exactly the LQR and Kalman poles (the separation principle);
-    on the craft (no wave filters, the true plant) it is stable."""
+    on the craft (no wave model, the true plant) it is stable."""
     d = designs[speed]
     m = d.matrices
     n = m.aa.shape[0]
