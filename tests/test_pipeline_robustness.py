@@ -31,12 +31,21 @@ XR3 = str(Path(sys.executable).with_name("xr3"))
 EXIT_S = 3.0
 
 
+def _as_from_a_shell():
+    """In the child before exec: SIGINT at its default and not blocked, as a shell starts a command.  A test process
+    may hold SIGINT ignored or blocked (both survive exec); in one CI-replica run of the whole suite three of these
+    tests saw the command run to completion, exit 0, through the Ctrl-C, which they pass alone."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def _ctrl_c(args, ready, env=None, cwd=None, timeout=90.0):
     """Run ``xr3 args`` in a process group of its own, wait for ``ready(pid, family)`` (``family``: pid → start
     of its descendants so far), send SIGINT to the group; returns (seconds to exit, exit status, stderr lines, every
     descendant seen)."""
     proc = subprocess.Popen([XR3, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True, env={**os.environ, **(env or {})}, cwd=cwd)
+                            start_new_session=True, env={**os.environ, **(env or {})}, cwd=cwd,
+                            preexec_fn=_as_from_a_shell)
     family: dict[int, str] = {}
     try:
         deadline, got_ready = time.monotonic() + timeout, False
