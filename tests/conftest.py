@@ -1,3 +1,10 @@
+import os
+
+# One BLAS thread per test process and per kernel or worker it starts, as the pipeline does (xr3model/pipeline):
+# set before numpy loads.  With -n 2, threaded BLAS on these small matrices only fights for the two cores.
+for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
+
 import pytest
 
 import golden as golden_data
