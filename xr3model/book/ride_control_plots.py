@@ -109,9 +109,10 @@ def sea_map(ds: xr.Dataset):
     """Closed over open RMS pitch acceleration of the scheduled controller (designed for the trial sea) over the
     sea's peak frequency and speed, one panel per significant height; contours at 0.1, 0.2, 0.5 and 1."""
     hs = ds.map_hs_ft.values
-    fig, axes = plt.subplots(2, 2, figsize=(COLUMN, 4.6), sharex=True, sharey=True)
+    fig, axes = plt.subplots(len(hs), 1, figsize=(COLUMN, 0.6 + 1.7 * len(hs)), sharex=True, sharey=True, squeeze=False)
+    axes = axes[:, 0]
     r = ds.map_ratio_pitch_acceleration
-    for ax, h in zip(axes.flat, hs):
+    for ax, h in zip(axes, hs):
         z = r.sel(map_hs_ft=h).values
         im = ax.pcolormesh(ds.map_peak_rad_s, ds.map_speed_kts, z, vmin=0.0, vmax=1.0, cmap="viridis", shading="nearest")
         cs = ax.contour(ds.map_peak_rad_s, ds.map_speed_kts, z, levels=[0.1, 0.2, 0.5, 1.0], colors="w", linewidths=0.8)
@@ -119,9 +120,8 @@ def sea_map(ds: xr.Dataset):
         ax.plot([2 * np.pi / float(ds.attrs.get("study_tp_s", 2 * np.pi / 2.2))] * 2, [r.map_speed_kts.min(),
                 r.map_speed_kts.max()], color="C3", lw=0.8, ls="--")
         ax.set_title(f"H_s {h:g} ft (worst {np.nanmax(z):.2f})")
-    for ax in axes[1]:
-        ax.set_xlabel("sea's peak ω_p [rad/s]")
-    for ax in axes[:, 0]:
+    axes[-1].set_xlabel("sea's peak ω_p [rad/s]")
+    for ax in axes:
         ax.set_ylabel("speed [kt]")
     fig.colorbar(im, ax=axes, shrink=0.8, label="closed / open")
     return fig

@@ -35,11 +35,11 @@ def pitch_acceleration_ratio(ds, reading, sea=None):
 
 
 def not_severe(ds, reading):
-    """A stable, robust schedule at every frozen speed, the sampled loop stable, and over the design speeds a fin
+    """A stable, robust schedule at every frozen speed, the sampled loop stable, and over the verdict's speeds a fin
     that seldom reaches its deflection or rate limit in any of the chapter's seas."""
     stable = float(ds.cl_max_real.max()) < 0 and float(ds.digital_pole_radius.max()) < 1
     sm = float(ds.stability_margin.min())
-    span = slice(float(ds.design_speed_kts.min()), float(ds.design_speed_kts.max()))
+    span = slice(float(ds.verdict_speed_kts.min()), float(ds.verdict_speed_kts.max()))
 
     def over_design_speeds(x):
         return float(x.sel(speed_kts=span).max())
@@ -66,5 +66,5 @@ CHECKS = (
           criterion="closed/open RMS pitch acceleration < 0.10 at some speed and sea"),
     Check("ride.not_severe", RIDE["not_severe"], STUDY, not_severe,
           criterion="stable at every frozen speed (continuous and sampled), min |1 + L| > 0.4, at a limit < 1 % of the "
-                    "time over the design speeds"),
+                    "time over the verdict's speeds in every sea of the chapter"),
 )
