@@ -90,11 +90,17 @@ def test_lqr_gain_solves_its_riccati_equation(designs, speed):
 
 @pytest.mark.parametrize("speed", [10.0, 20.0, 30.0])
 def test_kalman_gain_against_scipy(designs, speed):
+    """The filter's covariance solves its Riccati equation (residual below 1e-8 of its terms: slycot's solution, by
+    python-control, reaches 6e-10 to 5e-9 with the 38-state design model, scipy's 2e-12 to 2e-11) and its gain is
+    scipy's, normwise to 1e-6 of the largest gain (measured 6e-9 to 2e-8)."""
     d = designs[speed]
     m = d.matrices
-    p = scipy.linalg.solve_continuous_are(m.aa.T, m.cy.T, d.g @ d.qn @ d.g.T, d.rn)
+    w = d.g @ d.qn @ d.g.T
+    residual = m.aa @ d.p_kf + d.p_kf @ m.aa.T - d.p_kf @ m.cy.T @ np.linalg.solve(d.rn, m.cy @ d.p_kf) + w
+    assert np.abs(residual).max() < 1e-8 * (np.abs(m.aa @ d.p_kf).max() + np.abs(w).max())
+    p = scipy.linalg.solve_continuous_are(m.aa.T, m.cy.T, w, d.rn)
     gain = p @ m.cy.T @ np.linalg.inv(d.rn)
-    assert np.allclose(m.l, gain, rtol=1e-6, atol=1e-9 * np.abs(gain).max())
+    assert np.abs(m.l - gain).max() < 1e-6 * np.abs(gain).max()
     assert np.linalg.eigvals(m.aa - m.l @ m.cy).real.max() < 0
 
 

@@ -30,10 +30,12 @@ from xr3model.ridecontrol.plant import STATE, TRIAL_SEA, Actuator, Plant, Sea, a
 from xr3model.ridecontrol.wave_model import POLE_PAIRS, WaveModel, fit_wave_model
 
 #: Intensity of the white noise on the fin command in the Kalman filter (rad² s; module docstring), the loop-transfer-
-#: recovery knob, taken in decades as the smallest that gives the sampled-data (50 Hz) loop min |1 + L| ≥ 0.5 at every
-#: speed of the chapter's 5–35 kts grid.  Measured with the coherent wave model, at 35 kts (the worst speed): 1e-6 gives
-#: 0.42, 1e-5 0.499, 1e-4 0.522; the closed/open ratio at 20 kts in the trial sea moves from 0.156 to 0.161 to 0.163.
-INPUT_NOISE_RAD2_S = 1e-4
+#: recovery knob, taken as the smallest value of 1, 2 and 5 × 10^k that gives the sampled-data (50 Hz) loop
+#: min |1 + L| ≥ 0.5 at the worst speed, 35 kts.  It buys margin with performance: measured with the coherent wave
+#: model, 1e-5 / 2e-5 / 5e-5 / 1e-4 give a sampled min |1 + L| at 35 kts of 0.499 / 0.511 / 0.519 / 0.522, and at
+#: 20 kts the 50 Hz loop's closed/open ratio 0.40 / 0.47 / 0.56 / 0.60 and the fin's RMS rate 8.5 / 9.4 / 10.8 /
+#: 12.3 °/s; the continuous loop's ratio stays 0.161–0.163.
+INPUT_NOISE_RAD2_S = 2e-5
 
 
 @dataclass(frozen=True)
