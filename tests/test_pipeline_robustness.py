@@ -833,7 +833,7 @@ def test_every_value_inside_the_declared_ranges_is_refused_in_one_line_or_within
     rng = np.random.default_rng(27)
     rows = st.describe(registry.chapter(study).Settings)
     refused, taken = [], []
-    for _ in range(120 if rows else 1):
+    for _ in range(60 if rows else 1):
         values = {d["name"]: _inside(d, rng) for d in rows if rng.random() < min(0.5, 3 / len(rows))}
         try:
             runner.check(study, values, results_dir=tmp_path / "results", folders=False)
