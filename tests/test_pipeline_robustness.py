@@ -853,6 +853,11 @@ def test_every_value_inside_the_declared_ranges_is_refused_in_one_line_or_within
     if study in ("bode_following", "pitch_spectra"):
         for seconds, values in sorted((t for t in taken if t[0] < 4.0), key=lambda t: t[0])[-1:]:     # the largest
             try:
-                registry.run(study, values)                            # a result (its time: benchmarks/study_cost.py)
+                ds = registry.run(study, values)                       # a result (its time: benchmarks/study_cost.py)
             except ValueError as err:                                  # a one-line refusal of the physics is an answer
                 assert len(str(err).splitlines()) == 1, (values, err)
+            else:                                                      # ... computed at the values drawn
+                for k, v in values.items():
+                    recorded = ds.attrs[f"study_{k}"]
+                    assert (recorded == repr(v) or recorded == str(v)) if isinstance(v, list) else recorded == v, \
+                        (k, v, recorded)

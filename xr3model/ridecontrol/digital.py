@@ -18,7 +18,7 @@ import scipy.linalg
 
 from xr3model.ridecontrol.design import Design
 from xr3model.ridecontrol.performance import margins_of, resolvent
-from xr3model.ridecontrol.plant import MEASUREMENTS, PROBE, Plant
+from xr3model.ridecontrol.plant import Plant, measurement_names
 from xr3model.ridecontrol.wave_model import WaveModel
 
 
@@ -43,7 +43,7 @@ class DigitalController:
         """y in, δ_c out, discrete time (``dt_s``), without the limits."""
         ny = self.gy.shape[1]
         return control.ss(self.f - self.gu @ self.k, self.gy, -self.k, np.zeros((1, ny)), self.dt_s,
-                          inputs=list(MEASUREMENTS + (PROBE,) * (ny - len(MEASUREMENTS))), outputs=["delta_cmd"],
+                          inputs=list(measurement_names(ny)), outputs=["delta_cmd"],
                           name="lqg_digital")
 
 

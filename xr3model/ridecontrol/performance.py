@@ -17,7 +17,7 @@ import numpy as np
 import scipy.optimize
 from scipy import special
 
-from xr3model.ridecontrol.plant import (MEASUREMENTS, OUTPUTS, PROBE, WAVE_INPUTS, Plant, Sea, design_frequencies,
+from xr3model.ridecontrol.plant import (OUTPUTS, WAVE_INPUTS, Plant, Sea, design_frequencies, measurement_names,
                                         wave_inputs)
 from xr3model.sea import spectra
 
@@ -36,7 +36,7 @@ class ControllerMatrices:
     @property
     def measurements(self) -> tuple:
         """The measurements the controller reads: the gyro and the accelerometer, and the probe if a third."""
-        return MEASUREMENTS + (PROBE,) * (len(self.cy) - len(MEASUREMENTS))
+        return measurement_names(len(self.cy))
 
     def statespace(self) -> control.StateSpace:
         """y = (ω_gyro, z̈_accel[, probe]) in, δ_c out: A_c = aa − ba k − l cy, B_c = l, C_c = −k."""

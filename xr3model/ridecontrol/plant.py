@@ -48,6 +48,11 @@ PROBE = "probe_elevation"
 WAVE_INPUTS = tuple(f"wave_{s}" for s in forces.STATE) + ("wave_elevation_probe",)
 
 
+def measurement_names(n: int) -> tuple:
+    """The names of ``n`` measurements: the gyro and the accelerometer, and the probe as a third."""
+    return MEASUREMENTS + (PROBE,) * (n - len(MEASUREMENTS))
+
+
 @dataclass(frozen=True)
 class Actuator:
     """The fin servo δ̇ = (δ_c − δ)/τ and its limits."""
@@ -118,7 +123,7 @@ class Plant:
 
     @property
     def measurements(self) -> tuple:
-        return MEASUREMENTS + ((PROBE,) if self.probe_ahead_ft is not None else ())
+        return measurement_names(len(self.c_y))
 
     @property
     def probe_station_ft(self) -> float:

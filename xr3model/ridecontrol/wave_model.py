@@ -33,6 +33,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 
 from xr3model.ridecontrol.plant import WAVE_INPUTS, Plant, Sea, wave_inputs
 from xr3model.sea import waves
@@ -75,7 +76,6 @@ class WaveModel:
 
     def covariance(self) -> np.ndarray:
         """Stationary covariance of the wave inputs, C X Cᵀ with A X + X Aᵀ + b bᵀ = 0."""
-        import scipy.linalg
         x = scipy.linalg.solve_continuous_lyapunov(self.a, -np.outer(self.b, self.b))
         return self.c @ x @ self.c.T
 

@@ -13,7 +13,16 @@ import xarray as xr
 
 from xr3model.series import db, local_extremum_indices, parabola_vertex
 from xr3model.thesis.evaluate import Result
-from xr3model.thesis.grids import SPAN_V, Axis, encounter, incident_ahead, l_over_lambda, overrun_frequency, wavelength
+from xr3model.thesis.grids import (
+    SPAN_V,
+    Axis,
+    encounter,
+    incident_ahead,
+    l_over_lambda,
+    overrun_frequency,
+    wavelength,
+)
+from xr3model.thesis.statements import NONLINEAR_MODE
 from xr3model.thesis.tolerance import DB_MARGIN, PROMINENCE_WINDOW, SEARCH
 
 #: Everywhere: the whole run (no range restriction).
@@ -256,3 +265,14 @@ def judge_on_grid(ds, reading, claim, axis: Axis, var, target, kind, span=None, 
     if deep <= DB_MARGIN:
         text += ": not shown (no deeper than the 3 dB margin on the grid)"
     return GridReading(g, ok, text)
+
+
+def wave_runs_above_threshold(ds: xr.Dataset, speed: float, what: str):
+    """(the runs of ``ds`` at ``speed`` whose wave amplitude exceeds ch. V.E.1's threshold — "for wave amplitudes
+    greater than .1 ft", ``statements.NONLINEAR_MODE['amplitude_threshold']`` — , None), or (None, the NaN Result
+    saying there are none in ``what``)."""
+    threshold = NONLINEAR_MODE["amplitude_threshold"].value
+    speeds = [float(v) for v in np.atleast_1d(ds.speed_kts.values)] if "speed_kts" in ds.coords else []
+    if speed not in speeds or not np.any(ds.amplitude_ft > threshold):
+        return None, Result(float("nan"), None, f"no run at {speed:g} kts with amplitude > {threshold:g} ft in {what}")
+    return ds.sel(speed_kts=speed).where(ds.amplitude_ft > threshold, drop=True), None

@@ -31,13 +31,14 @@ from xr3model.nonlinear import locking
 from xr3model.params import CraftParams
 from xr3model.paths import PACKAGE_DIR
 from xr3model.study.io import craft_params, open_dataset, write_netcdf
+from xr3model.thesis import statements
 from xr3model.study.registry import finish
 from xr3model.study.settings import Part, StudySettings, estimate, setting
 from xr3model.study.workers import executor
 
-#: The frequency the thesis (after Loads and Motions) says the pitch locks to, and the band around it counted as
-#: "near" it (rad/s).
-LOCK_RAD_S, NEAR = 4.0, 0.1
+#: The frequency the thesis (after Loads and Motions) says the pitch locks to (rad/s), and the fraction of it counted as
+#: "near" it.
+LOCK_RAD_S, NEAR = statements.NONLINEAR_MODE["lock_frequency"].value, 0.1
 #: Fill of an integer variable at a cell another block of a sweep computes.
 NOT_HERE = -1
 #: The full map (the sweep of the module docstring, joined), package data.

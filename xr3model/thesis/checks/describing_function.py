@@ -10,20 +10,17 @@ import numpy as np
 
 from xr3model.thesis import statements
 from xr3model.thesis.evaluate import Check, Result
-from xr3model.thesis.reductions import quoted
+from xr3model.thesis.reductions import quoted, wave_runs_above_threshold
 
 STUDY = "describing_function"
-#: The runs counted: wave amplitude above 0.1 ft.
-AMPLITUDE_FT = 0.1
 
 
 def lock_frequency(speed: float, ds, reading):
     """The frequency of the largest simulated pitch line (forced or self-excited) at ``speed`` over the runs
     with wave amplitude above 0.1 ft."""
-    speeds = [float(v) for v in np.atleast_1d(ds.speed_kts.values)] if "speed_kts" in ds.coords else []
-    if speed not in speeds or not np.any(ds.amplitude_ft > AMPLITUDE_FT):
-        return Result(float("nan"), None, f"no run at {speed:g} kts with amplitude > 0.1 ft in this dataset")
-    s = ds.sel(speed_kts=speed).where(ds.amplitude_ft > AMPLITUDE_FT, drop=True)
+    s, none = wave_runs_above_threshold(ds, speed, "this dataset")
+    if s is None:
+        return none
     forced, free = s.forced_deg.values.ravel(), s.free_deg.values.ravel()
     freq = np.where(forced >= free, s.omega_e.values.ravel(), s.free_rad_s.values.ravel())
     strongest = np.fmax(forced, free)
