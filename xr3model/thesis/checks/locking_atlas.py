@@ -7,7 +7,6 @@ from functools import partial
 
 import numpy as np
 
-from xr3model.nonlinear import locking
 from xr3model.thesis import statements
 from xr3model.thesis.evaluate import Check, Result
 from xr3model.thesis.reductions import wave_runs_above_threshold
@@ -23,7 +22,9 @@ def locked_frequency(speed: float, ds, reading):
     if s is None:
         return none
     target = _NL["lock_frequency"].value
-    locked = (s.la_regime == locking.LOCKED).values
+    # the regime's code from the dataset's own flags (importing xr3model.nonlinear here would make every study's
+    # digest depend on the non-linear model: the checks are imported by every chapter's report)
+    locked = (s.la_regime == ds.la_regime.attrs["flag_meanings"].split().index("locked")).values
     freq = (s.la_rho * s.omega_e).values[locked]
     if not freq.size:
         return Result(float("nan"), None, f"no locked run at {speed:g} kts above the amplitude threshold in this atlas")
